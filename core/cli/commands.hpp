@@ -1,0 +1,25 @@
+// Each subcommand registers itself on the application; its action returns the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+namespace estbench::cli {
+
+// Options every command that loads plugins shares.
+struct PluginFolderOption {
+    std::vector<std::filesystem::path> folders;  // --plugin-dir, searched before the defaults
+};
+
+// Adds --plugin-dir to a subcommand.
+void add_plugin_folder_option(CLI::App& command, PluginFolderOption& option);
+
+// A subcommand's action; it returns the process exit code.
+using CommandAction = std::function<int()>;
+
+void register_plugins_command(CLI::App& app, CommandAction& action);
+
+}  // namespace estbench::cli

@@ -1,0 +1,41 @@
+// estbench: benchmark harness for joint velocity and acceleration estimators.
+#include "cli/commands.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+namespace estbench::cli {
+
+void add_plugin_folder_option(CLI::App& command, PluginFolderOption& option) {
+    command.add_option("--plugin-dir", option.folders,
+                       "Extra folder to search for estimator plugins (repeatable); searched "
+                       "before ESTBENCH_PLUGIN_PATH and the built-in plugin folder");
+}
+
+}  // namespace estbench::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"estbench: benchmark harness for joint velocity and acceleration estimators"};
+    app.set_version_flag("--version", std::string("estbench ") + ESTBENCH_VERSION);
+    app.require_subcommand(1);
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "Log debug messages");
+
+    estbench::cli::CommandAction action;
+    estbench::cli::register_plugins_command(app, action);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+    spdlog::set_pattern("[%l] %v");
+    try {
+        return action ? action() : 1;
+    } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        return 1;
+    }
+}

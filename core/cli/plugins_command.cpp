@@ -1,0 +1,51 @@
+// `estbench plugins`: lists every plugin found, and every file refused with the reason.
+#include "cli/commands.hpp"
+#include "plugin_host/plugin_catalog.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace estbench::cli {
+
+namespace {
+
+void print_plugin(const PluginInfo& info) {
+    std::cout << info.id << "  " << info.version << "  (" << info.file.string() << ")\n"
+              << "    " << info.description << "\n"
+              << "    ABI " << info.abi_version_major << "." << info.abi_version_minor << ", "
+              << (info.is_causal ? "causal" : "non-causal") << ", "
+              << (info.reports_variance ? "reports variances" : "no variances")
+              << ", warm-up " << info.warmup_samples << " samples\n";
+    if (info.parameters.empty()) std::cout << "    parameters: none\n";
+    for (const auto& p : info.parameters) {
+        std::cout << "    --set " << p.name << "=" << p.default_value;
+        if (!p.unit.empty()) std::cout << " [" << p.unit << "]";
+        std::cout << "  range [" << p.min_value << ", " << p.max_value << "]  " << p.documentation
+                  << "\n";
+    }
+}
+
+}  // namespace
+
+void register_plugins_command(CLI::App& app, CommandAction& action) {
+    auto options = std::make_shared<PluginFolderOption>();
+    CLI::App* command = app.add_subcommand("plugins", "List the estimator plugins found");
+    add_plugin_folder_option(*command, *options);
+    command->callback([&action, options] {
+        action = [options] {
+            const auto folders = plugin_search_path(options->folders);
+            const PluginCatalog catalog = PluginCatalog::discover(folders);
+            for (const auto& plugin : catalog.plugins()) print_plugin(plugin->info());
+            if (catalog.plugins().empty()) {
+                std::cout << "no plugins found; searched:";
+                for (const auto& f : folders) std::cout << " " << f.string();
+                std::cout << "\n";
+            }
+            for (const auto& refused : catalog.refused())
+                std::cout << "refused  " << refused.file.string() << ": " << refused.reason << "\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace estbench::cli

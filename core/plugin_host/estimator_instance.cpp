@@ -1,0 +1,65 @@
+#include "plugin_host/estimator_instance.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace estbench {
+
+namespace {
+constexpr std::size_t kErrorCapacity = 1024;
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+EstimatorInstance::EstimatorInstance(std::shared_ptr<const PluginLibrary> library,
+                                     const EstimatorSetup& setup)
+    : library_(std::move(library)), joint_count_(setup.joint_count),
+      buffers_(6 * setup.joint_count, kUnknown), error_(kErrorCapacity, '\0') {
+    if (joint_count_ == 0) throw PluginError("an estimator needs at least one joint");
+    if (!(setup.nominal_period_s > 0.0) || !std::isfinite(setup.nominal_period_s))
+        throw PluginError("the nominal sample period must be positive and finite");
+    estbench_create_args args{};
+    args.struct_size = sizeof(args);
+    args.joint_count = static_cast<std::uint32_t>(joint_count_);
+    args.nominal_period_s = setup.nominal_period_s;
+    args.sensor.noise_bound_rad = setup.sensor.noise_bound_rad.value_or(kUnknown);
+    args.sensor.quantization_step_rad = setup.sensor.quantization_step_rad.value_or(kUnknown);
+    args.parameter_values = setup.parameter_values.data();
+    args.parameter_count = static_cast<std::uint32_t>(setup.parameter_values.size());
+    const estbench_descriptor& d = library_->descriptor();
+    if (d.create(&args, &handle_, error_.data(), error_.size()) != ESTBENCH_STATUS_OK) {
+        handle_ = nullptr;
+        throw PluginError("plugin '" + info().id + "' failed to create an estimator: " +
+                          std::string(error_.data()));
+    }
+}
+
+EstimatorInstance::~EstimatorInstance() {
+    if (handle_ != nullptr) library_->descriptor().destroy(handle_);
+}
+
+EstimateView EstimatorInstance::update(double time_s, std::span<const double> position_rad,
+                                       std::uint32_t missed_samples) {
+    const std::size_t n = joint_count_;
+    double* base = buffers_.data();
+    const bool variances = info().reports_variance;
+    estbench_estimate out{base, base + n, base + 2 * n,
+                          variances ? base + 3 * n : nullptr,
+                          variances ? base + 4 * n : nullptr,
+                          variances ? base + 5 * n : nullptr};
+    estbench_sample sample{time_s, position_rad.data(), missed_samples};
+    error_[0] = '\0';
+    if (library_->descriptor().update(handle_, &sample, &out, error_.data(), error_.size()) !=
+        ESTBENCH_STATUS_OK)
+        throw PluginError("plugin '" + info().id + "' failed at t = " + std::to_string(time_s) +
+                          " s: " + std::string(error_.data()));
+    auto block = [&](std::size_t i) { return std::span<const double>(base + i * n, n); };
+    EstimateView view{block(0), block(1), block(2), {}, {}, {}};
+    if (variances) {
+        view.position_variance = block(3);
+        view.velocity_variance = block(4);
+        view.acceleration_variance = block(5);
+    }
+    return view;
+}
+
+}  // namespace estbench

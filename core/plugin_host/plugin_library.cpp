@@ -1,0 +1,98 @@
+#include "plugin_host/plugin_library.hpp"
+
+#include <boost/dll/shared_library.hpp>
+
+#include <cstddef>
+#include <regex>
+
+namespace estbench {
+
+struct PluginLibrary::Handle {
+    boost::dll::shared_library library;
+};
+
+namespace {
+
+std::string text_or_empty(const char* s) { return s == nullptr ? std::string() : std::string(s); }
+
+// The descriptor fields that ABI 1.0 requires, as a reason string, or "" if all is well.
+std::string check_descriptor(const estbench_descriptor& d) {
+    static const std::regex identifier("[a-z0-9_]+");
+    if (d.struct_size < offsetof(estbench_descriptor, destroy) + sizeof(d.destroy))
+        return "descriptor is " + std::to_string(d.struct_size) +
+               " bytes, smaller than ABI 1.0 requires (" +
+               std::to_string(sizeof(estbench_descriptor)) + ")";
+    if (d.id == nullptr || !std::regex_match(d.id, identifier))
+        return "descriptor id '" + text_or_empty(d.id) + "' is not of the form [a-z0-9_]+";
+    if (d.version == nullptr || *d.version == '\0') return "descriptor has no version";
+    if (d.create == nullptr || d.update == nullptr || d.destroy == nullptr)
+        return "descriptor lacks a create, update or destroy function";
+    if (d.parameter_count > 0 && d.parameters == nullptr)
+        return "descriptor declares parameters but gives none";
+    for (std::uint32_t i = 0; i < d.parameter_count; ++i) {
+        const estbench_parameter_info& p = d.parameters[i];
+        if (p.name == nullptr || !std::regex_match(p.name, identifier))
+            return "parameter " + std::to_string(i) + " has no valid name";
+        if (!(p.min_value <= p.default_value && p.default_value <= p.max_value))
+            return "parameter '" + std::string(p.name) + "' has a default outside its range";
+    }
+    return {};
+}
+
+PluginInfo copy_info(const estbench_descriptor& d, const std::filesystem::path& file) {
+    PluginInfo info;
+    info.id = d.id;
+    info.version = d.version;
+    info.description = text_or_empty(d.description);
+    info.is_causal = d.is_causal != 0;
+    info.reports_variance = d.reports_variance != 0;
+    info.warmup_samples = d.warmup_samples;
+    for (std::uint32_t i = 0; i < d.parameter_count; ++i) {
+        const estbench_parameter_info& p = d.parameters[i];
+        info.parameters.push_back({p.name, text_or_empty(p.unit), p.default_value, p.min_value,
+                                   p.max_value, text_or_empty(p.documentation)});
+    }
+    info.abi_version_major = d.abi_version_major;
+    info.abi_version_minor = d.abi_version_minor;
+    info.file = file;
+    return info;
+}
+
+}  // namespace
+
+PluginLibrary::PluginLibrary(std::unique_ptr<Handle> handle, const estbench_descriptor* descriptor,
+                             PluginInfo info)
+    : handle_(std::move(handle)), descriptor_(descriptor), info_(std::move(info)) {}
+
+PluginLibrary::~PluginLibrary() = default;
+
+std::variant<std::shared_ptr<const PluginLibrary>, RefusedPlugin> PluginLibrary::open(
+    const std::filesystem::path& file) {
+    auto handle = std::make_unique<Handle>();
+    boost::system::error_code error;
+    handle->library.load(boost::dll::fs::path(file.string()),
+                         boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, error);
+    if (error) return RefusedPlugin{file, "cannot be loaded as a shared library: " + error.message()};
+    if (!handle->library.has(ESTBENCH_ENTRY_POINT_NAME))
+        return RefusedPlugin{file, std::string("not an estbench plugin: no exported symbol '") +
+                                       ESTBENCH_ENTRY_POINT_NAME + "'"};
+    auto entry = handle->library.get<const estbench_descriptor*()>(ESTBENCH_ENTRY_POINT_NAME);
+    const estbench_descriptor* descriptor = entry();
+    if (descriptor == nullptr)
+        return RefusedPlugin{file, "entry point returned no descriptor (its info() failed)"};
+    if (descriptor->abi_version_major != ESTBENCH_ABI_VERSION_MAJOR)
+        return RefusedPlugin{file, "built for estbench plugin ABI " +
+                                       std::to_string(descriptor->abi_version_major) + "." +
+                                       std::to_string(descriptor->abi_version_minor) +
+                                       ", but this host speaks ABI " +
+                                       std::to_string(ESTBENCH_ABI_VERSION_MAJOR) + "." +
+                                       std::to_string(ESTBENCH_ABI_VERSION_MINOR) +
+                                       "; rebuild the plugin against this estbench"};
+    if (std::string reason = check_descriptor(*descriptor); !reason.empty())
+        return RefusedPlugin{file, "invalid descriptor: " + reason};
+    PluginInfo info = copy_info(*descriptor, file);
+    return std::shared_ptr<const PluginLibrary>(
+        new PluginLibrary(std::move(handle), descriptor, std::move(info)));
+}
+
+}  // namespace estbench
