@@ -1,8 +1,9 @@
-# The `estbench` command line: one file per subcommand.
-add_executable(estbench
-  main.cpp
-  plugins_command.cpp)
-target_link_libraries(estbench PRIVATE estbench_plugin_host CLI11::CLI11 spdlog::spdlog)
+# The `estbench` command line: main.cpp plus one *_command.cpp file per subcommand.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
+add_executable(estbench main.cpp ${command_sources})
+get_property(module_libraries GLOBAL PROPERTY ESTBENCH_CLI_LIBRARIES)
+target_link_libraries(estbench PRIVATE ${module_libraries} CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(estbench PRIVATE ESTBENCH_VERSION="${PROJECT_VERSION}")
+target_include_directories(estbench PRIVATE ${ESTBENCH_CORE_DIR})
 set_target_properties(estbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS estbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,3 +8,4 @@ target_include_directories(estbench_plugin_host PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_plugin_host
   PUBLIC estbench_sdk
   PRIVATE Boost::headers Boost::filesystem ${CMAKE_DL_LIBS})
+set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_plugin_host)
