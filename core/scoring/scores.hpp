@@ -1,0 +1,36 @@
+// Scoring an estimator's output against the simulator's truth. See docs/metrics.md.
+#pragma once
+
+#include "series/kinematic_series.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace estbench {
+
+struct ScoringOptions {
+    std::size_t warmup_samples = 0;  // the estimator's declared warm-up (leading estimates skipped)
+    double warmup_s = 0.0;           // and estimates before this time are skipped too
+    double delay_search_min_s = -0.05;  // delay search range for tau*
+    double delay_search_max_s = 0.5;
+};
+
+// Metrics of one joint. NaN where a metric does not apply (e.g. 3-sigma without variances).
+struct JointScore {
+    double vel_rmse = 0, acc_rmse = 0;        // rad/s, rad/s^2
+    double vel_nrmse = 0, acc_nrmse = 0;      // RMSE / RMS(truth)
+    double vel_max_abs = 0, acc_max_abs = 0;  // max |error|
+    double vel_delay_s = 0, acc_delay_s = 0;  // tau* minimizing RMSE(xhat(t), x(t - tau))
+    double vel_jitter = 0, acc_jitter = 0;    // RMSE after shifting by tau*
+    double vel_within_3sigma = 0, acc_within_3sigma = 0;  // share of |error| <= 3 sigma
+    double vel_nees = 0, acc_nees = 0;        // mean normalized error squared
+};
+
+// One score per joint. The truth is dense (its report times cover every estimate's time);
+// it is interpolated at each estimate's time and at shifted times.
+std::vector<JointScore> score_estimates(const KinematicSeries& truth,
+                                        const KinematicSeries& estimates,
+                                        const ScoringOptions& options);
+
+}  // namespace estbench

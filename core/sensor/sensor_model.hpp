@@ -1,0 +1,54 @@
+// The position sensor model: turns dense ground truth into what an encoder stream looks like.
+// Seeded and deterministic: the same truth, model, rate and seed give the same bytes.
+#pragma once
+
+#include "series/kinematic_series.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace YAML { class Node; }
+
+namespace estbench {
+
+enum class NoiseKind { none, uniform, gaussian };
+
+struct SensorModel {
+    std::string name;                  // as named in the scenario or matrix file
+    NoiseKind noise = NoiseKind::none;
+    double noise_bound_rad = 0.0;      // uniform: noise on [-d, d]
+    double noise_sigma_rad = 0.0;      // gaussian: standard deviation
+    // Quantization to an encoder grid: one step per joint (rad), or empty for none.
+    // A single value applies to every joint.
+    std::vector<double> quantization_step_rad;
+    double drop_probability = 0.0;     // chance that a burst of dropped samples starts at a sample
+    double drop_burst_mean_samples = 1.0;  // mean burst length (geometric), >= 1
+    double timestamp_jitter_s = 0.0;   // the sample instant is nominal + uniform(-j, j)
+
+    // What the estimator is told about this sensor (its create args): the noise bound d
+    // (uniform: d; gaussian: 3 sigma) and the quantization step (the largest, if per joint).
+    std::optional<double> declared_noise_bound_rad() const;
+    std::optional<double> declared_quantization_step_rad() const;
+};
+
+class SensorModelError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Reads a sensor model from a YAML mapping; `where` names the file (and key path) for errors,
+// e.g. "scenarios/default_matrix.yaml: sensors[1]". Unknown keys are errors.
+// Throws SensorModelError with file, line and key.
+SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where);
+
+// Samples `truth` at rate_hz (t = k / rate_hz, k = 0, 1, ...; plus jitter), adds noise,
+// quantizes, drops samples. rate_hz must divide the truth's report rate when there is no jitter
+// (then samples fall exactly on report times); with jitter, the truth is interpolated with
+// quintic Hermite interpolation on q, qd, qdd. Throws SensorModelError.
+PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, double rate_hz,
+                    std::uint64_t seed);
+
+}  // namespace estbench

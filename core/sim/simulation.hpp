@@ -1,0 +1,87 @@
+// The ground-truth simulation's public interface. Only core/sim/*.cpp include Simbody; nothing
+// here names a Simbody type. C++17-compatible.
+#pragma once
+
+#include "robot/robot_description.hpp"
+#include "series/kinematic_series.hpp"
+#include "trajectory/reference_trajectory.hpp"
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace estbench {
+
+// A rigid payload (e.g. the 0.3 kg cylinder), held in the hand between a grasp and a release.
+struct PayloadSpec {
+    double mass_kg = 0.3;
+    double radius_m = 0.03;       // solid cylinder, axis along the hand frame's z
+    double height_m = 0.10;
+    std::array<double, 3> offset_in_hand_m{0.0, 0.0, 0.0};  // COM in the end-effector frame
+};
+
+// The payload becomes attached (grasp) or detached (release) at time_s, as an event in the
+// simulation.
+struct PayloadEvent {
+    double time_s = 0.0;
+    bool attach = true;
+};
+
+struct SimulationOptions {
+    double report_rate_hz = 10000.0;  // truth reported at k / report_rate_hz exactly, k = 0, 1, ...
+    double duration_s = 0.0;          // 0: the reference trajectory's duration
+    double accuracy = 1e-8;           // Simbody integrator accuracy (relative)
+    bool control = true;              // false: no actuator torques (free swing)
+    bool friction = true;             // false: no joint friction
+    bool gravity = true;
+    std::vector<double> initial_q_rad;   // empty: the reference at t = 0
+    std::vector<double> initial_qd_rad_s;  // empty: the reference at t = 0 (zeros if no control)
+    std::optional<PayloadSpec> payload;
+    std::vector<PayloadEvent> payload_events;  // sorted by time
+};
+
+struct SimulationResult {
+    KinematicSeries truth;            // q, u and u-dot (realized accelerations), no variances
+    JointMatrix applied_torque_nm;    // actuator torques at each report, after saturation
+    JointMatrix reference_q_rad;      // the reference at each report
+    double max_tracking_error_rad = 0.0;  // max |q - q_ref| over all joints and reports
+    long integrator_steps = 0;
+    double wall_time_s = 0.0;
+};
+
+// Thrown for a model or options the simulation cannot run (message says what and why).
+class SimulationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Simulates the arm tracking `reference` with a computed-torque controller whose actuators
+// saturate at the robot's peak torques. Deterministic. Throws SimulationError.
+SimulationResult simulate(const RobotDescription& robot, const ReferenceTrajectory& reference,
+                          const SimulationOptions& options);
+
+// End-effector pose in the robot's base frame.
+struct Pose {
+    std::array<double, 3> position_m{};
+    std::array<double, 9> rotation{};  // row-major 3x3
+};
+
+Pose forward_kinematics(const RobotDescription& robot, const std::vector<double>& q_rad);
+
+// Joint angles that put the end effector at target.position_m (and, when match_orientation,
+// at its rotation), starting from seed_q_rad; std::nullopt when no solution within
+// tolerance_m (and ~1e-3 rad of orientation) exists inside the joint limits.
+std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot,
+                                                      const Pose& target,
+                                                      const std::vector<double>& seed_q_rad,
+                                                      bool match_orientation = true,
+                                                      double tolerance_m = 1e-5);
+
+// Joint torques (N·m) that hold the arm still at q_rad against gravity, with or without the
+// payload in the hand: used by tests and by the realism report.
+std::vector<double> gravity_torques(const RobotDescription& robot, const std::vector<double>& q_rad,
+                                    const std::optional<PayloadSpec>& payload);
+
+}  // namespace estbench
