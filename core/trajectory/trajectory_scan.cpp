@@ -1,0 +1,42 @@
+#include "trajectory/trajectory_scan.hpp"
+
+#include "trajectory/trajectory_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace estbench {
+
+std::vector<JointExtremes> scan_trajectory(const ReferenceTrajectory& trajectory,
+                                           double sample_rate_hz) {
+    if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz))
+        throw TrajectoryError("trajectory scan: sample rate must be positive and finite");
+    const std::size_t n = trajectory.joint_count();
+    std::vector<JointExtremes> extremes(n);
+    for (auto& e : extremes) {
+        e.min_q_rad = std::numeric_limits<double>::infinity();
+        e.max_q_rad = -std::numeric_limits<double>::infinity();
+    }
+    std::vector<double> q(n), qd(n), qdd(n);
+    const double duration_s = trajectory.duration_s();
+    const auto last = static_cast<long long>(std::floor(duration_s * sample_rate_hz));
+    auto visit = [&](double t_s) {
+        trajectory.evaluate(t_s, q.data(), qd.data(), qdd.data());
+        for (std::size_t j = 0; j < n; ++j) {
+            JointExtremes& e = extremes[j];
+            e.min_q_rad = std::min(e.min_q_rad, q[j]);
+            e.max_q_rad = std::max(e.max_q_rad, q[j]);
+            if (std::abs(qd[j]) > e.peak_speed_rad_s) {
+                e.peak_speed_rad_s = std::abs(qd[j]);
+                e.peak_speed_time_s = t_s;
+            }
+            e.peak_acceleration_rad_s2 = std::max(e.peak_acceleration_rad_s2, std::abs(qdd[j]));
+        }
+    };
+    for (long long k = 0; k <= last; ++k) visit(static_cast<double>(k) / sample_rate_hz);
+    visit(duration_s);
+    return extremes;
+}
+
+}  // namespace estbench

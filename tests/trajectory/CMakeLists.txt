@@ -1,0 +1,5 @@
+# Reference trajectories: analytic profiles with exact answers.
+foreach(unit minimum_jerk joint_segment_trajectory segment_timing phase_law oscillation_trajectory
+             trajectory_scan)
+  estbench_add_test(test_${unit} SOURCES test_${unit}.cpp LIBRARIES estbench_trajectory)
+endforeach()
