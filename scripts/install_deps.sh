@@ -13,6 +13,7 @@ packages=(
   libcli11-dev            # command line
   liburdfdom-dev          # robot description (URDF)
   libtbb-dev              # parallel loops
+  libssl-dev              # SHA-256 (OpenSSL libcrypto): run ids, file hashes, truth cache keys
   libgtest-dev            # tests
   libbenchmark-dev        # CPU cost benchmarks
   python3 python3-matplotlib python3-numpy  # figures and report
