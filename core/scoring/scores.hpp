@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace estbench {
@@ -27,8 +28,19 @@ struct JointScore {
     double vel_nees = 0, acc_nees = 0;        // mean normalized error squared
 };
 
+// Thrown for estimates that cannot be scored against this truth (joint counts differ, times
+// out of order or outside the truth, a bad search range); what() says which and why.
+class ScoringError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // One score per joint. The truth is dense (its report times cover every estimate's time);
 // it is interpolated at each estimate's time and at shifted times.
+// Estimate times must be strictly increasing and within the truth's report times. Acceleration
+// metrics are NaN when the estimates carry no accelerations; consistency metrics are NaN
+// without variances; delay and jitter are NaN when no scored estimate has a shifted time inside
+// the truth for the whole search range. Throws ScoringError.
 std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                         const KinematicSeries& estimates,
                                         const ScoringOptions& options);

@@ -4,6 +4,7 @@
 
 #include "series/kinematic_series.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -27,6 +28,9 @@ struct SensorModel {
     double drop_probability = 0.0;     // chance that a burst of dropped samples starts at a sample
     double drop_burst_mean_samples = 1.0;  // mean burst length (geometric), >= 1
     double timestamp_jitter_s = 0.0;   // the sample instant is nominal + uniform(-j, j)
+    // Sample between the truth's report times (quintic Hermite interpolation) even without
+    // jitter, so that rate_hz need not divide the truth's report rate. Jitter always does.
+    bool interpolate_truth = false;
 
     // What the estimator is told about this sensor (its create args): the noise bound d
     // (uniform: d; gaussian: 3 sigma) and the quantization step (the largest, if per joint).
@@ -45,10 +49,20 @@ public:
 SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where);
 
 // Samples `truth` at rate_hz (t = k / rate_hz, k = 0, 1, ...; plus jitter), adds noise,
-// quantizes, drops samples. rate_hz must divide the truth's report rate when there is no jitter
+// quantizes, drops samples (in that order; docs/sensors.md says why and gives the random-number
+// streams). rate_hz must divide the truth's report rate when there is no jitter
 // (then samples fall exactly on report times); with jitter, the truth is interpolated with
 // quintic Hermite interpolation on q, qd, qdd. Throws SensorModelError.
 PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, double rate_hz,
                     std::uint64_t seed);
+
+// Checks the model's values (non-negative noise, steps > 0 and one or joint_count of them,
+// 0 <= drop probability < 1, burst mean >= 1, 0 <= jitter < half the sample period).
+// joint_count 0 skips the step-count check, rate_hz <= 0 the jitter check.
+// Throws SensorModelError naming the sensor and the setting.
+void validate_sensor_model(const SensorModel& sensor, std::size_t joint_count, double rate_hz);
+
+// Quantization step of a joint (rad): one value for every joint, or one per joint; 0 for none.
+double quantization_step_rad(const SensorModel& sensor, std::size_t joint);
 
 }  // namespace estbench

@@ -1,0 +1,13 @@
+# Scoring an estimator's output against the truth (precision, delay, jitter, consistency) and
+# summarizing its CPU cost. Definitions: docs/metrics.md.
+add_library(estbench_scoring STATIC
+  score_estimates.cpp
+  shifted_error.cpp
+  delay_search.cpp
+  cpu_cost.cpp)
+target_include_directories(estbench_scoring PUBLIC ${ESTBENCH_CORE_DIR})
+target_link_libraries(estbench_scoring PUBLIC estbench_series estbench_truth_interpolation)
+# No fused multiply-add contraction: identical inputs give identical metrics on every platform.
+target_compile_options(estbench_scoring PRIVATE -Wall -Wextra
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_scoring)

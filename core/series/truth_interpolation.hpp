@@ -1,0 +1,99 @@
+// Quintic Hermite interpolation of a truth series between its report times.
+//
+// On each report interval [t_i, t_i+1] (h = t_i+1 - t_i, s = (t - t_i) / h) the position is the
+// unique quintic p(t) with p = q, p' = qd and p'' = qdd at both ends:
+//   p(t) = q_i + (q_i+1 - q_i) H5(s) + h qd_i H1(s) + h^2 qdd_i H2(s) + h qd_i+1 H4(s)
+//          + h^2 qdd_i+1 H3(s)
+// (H0 + H5 = 1 is used so that only the difference q_i+1 - q_i enters: it is exact for nearby
+// values, which keeps velocity and acceleration free of cancellation error). Velocity and
+// acceleration are p' and p'': one interpolant whose derivatives are mutually consistent.
+// The error is O(h^6 q^(6)) for q: below 1e-12 rad for a 1 Hz sine reported at 10 kHz
+// (tests/sensor/test_truth_interpolation.cpp). C++17-compatible.
+#pragma once
+
+#include "series/kinematic_series.hpp"
+
+#include <cstddef>
+#include <stdexcept>
+
+namespace estbench {
+
+class TruthInterpolationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Weights of the r-th time derivative of p on one interval, for the six interval data
+// (q difference, qd_i, qdd_i, qd_i+1, qdd_i+1) plus q_i itself (base: 1 for r = 0, else 0).
+struct HermiteWeights {
+    double base = 0.0;
+    double q_difference = 0.0;
+    double velocity_start = 0.0;
+    double acceleration_start = 0.0;
+    double velocity_end = 0.0;
+    double acceleration_end = 0.0;
+};
+
+// derivative_order 0..4 (position .. snap); s in [0, 1]; h_s > 0.
+HermiteWeights hermite_weights(double s, double h_s, int derivative_order);
+
+// A report interval and the position in it: t = t_interval + s * h.
+struct TruthLocation {
+    std::size_t interval = 0;
+    double s = 0.0;
+};
+
+class TruthInterpolator {
+public:
+    // Keeps a reference: `truth` must outlive the interpolator. Needs >= 2 reports with strictly
+    // increasing times and q, qd, qdd for every report. Throws TruthInterpolationError.
+    explicit TruthInterpolator(const KinematicSeries& truth);
+
+    std::size_t joint_count() const { return joints_; }
+    std::size_t report_count() const { return times_.size(); }
+    double start_s() const { return times_.front(); }
+    double end_s() const { return times_.back(); }
+    // Times t_i = start + i * step within 1e-6 step (then locate() is O(1)).
+    bool uniform() const { return uniform_; }
+    // Mean report step (the exact step when uniform()).
+    double report_step_s() const { return step_s_; }
+    double report_time_s(std::size_t i) const { return times_[i]; }
+    double interval_step_s(std::size_t interval) const {
+        return times_[interval + 1] - times_[interval];
+    }
+    const KinematicSeries& truth() const { return truth_; }
+
+    // Times within 1e-6 report steps of the ends are clamped to them. Throws
+    // TruthInterpolationError outside [start_s(), end_s()].
+    TruthLocation locate(double t_s) const;
+
+    // The r-th derivative of p for `joint` at `location`, with weights from hermite_weights()
+    // for that location's s and interval step.
+    double evaluate(const TruthLocation& location, const HermiteWeights& w,
+                    std::size_t joint) const {
+        const std::size_t a = location.interval * joints_ + joint;
+        const std::size_t b = a + joints_;
+        const double* q = truth_.position_rad.data.data();
+        const double* v = truth_.velocity_rad_s.data.data();
+        const double* acc = truth_.acceleration_rad_s2.data.data();
+        return w.base * q[a] + w.q_difference * (q[b] - q[a]) + w.velocity_start * v[a] +
+               w.acceleration_start * acc[a] + w.velocity_end * v[b] +
+               w.acceleration_end * acc[b];
+    }
+
+    // The r-th derivative of p for one joint at t_s (r = 0: q, 1: qd, 2: qdd, 3, 4). At a
+    // report time, r <= 2 returns the reported value itself.
+    double value(std::size_t joint, double t_s, int derivative_order) const;
+
+    // q, qd and qdd of every joint at t_s; each output has joint_count() elements.
+    void sample(double t_s, double* q_rad, double* qd_rad_s, double* qdd_rad_s2) const;
+
+private:
+    const KinematicSeries& truth_;
+    const std::vector<double>& times_;
+    std::size_t joints_ = 0;
+    bool uniform_ = false;
+    double step_s_ = 0.0;
+};
+
+}  // namespace estbench
