@@ -14,15 +14,14 @@ struct Sums {
 
 template <bool WithDerivatives>
 void accumulate(const TruthInterpolator& truth, const TruthLocation& location,
-                const HermiteWeights& w0, const HermiteWeights& w1, const HermiteWeights& w2,
-                double estimate, std::size_t joint, Sums& sums) {
+                const HermiteWeights& w0, const HermiteWeights& w1, double estimate,
+                std::size_t joint, Sums& sums) {
     const double error = estimate - truth.evaluate(location, w0, joint);
     sums.squared += error * error;
     if constexpr (WithDerivatives) {
         const double rate = truth.evaluate(location, w1, joint);
-        const double rate_of_rate = truth.evaluate(location, w2, joint);
         sums.slope += error * rate;
-        sums.curvature += rate * rate - error * rate_of_rate;
+        sums.curvature += rate * rate;
     }
 }
 
@@ -33,10 +32,10 @@ void accumulate_at(const TruthInterpolator& truth, double t_s, double estimate,
     const double h = truth.interval_step_s(location.interval);
     const HermiteWeights w0 = hermite_weights(location.s, h, r);
     if constexpr (WithDerivatives) {
-        accumulate<true>(truth, location, w0, hermite_weights(location.s, h, r + 1),
-                         hermite_weights(location.s, h, r + 2), estimate, joint, sums);
+        accumulate<true>(truth, location, w0, hermite_weights(location.s, h, r + 1), estimate,
+                         joint, sums);
     } else {
-        accumulate<false>(truth, location, w0, w0, w0, estimate, joint, sums);
+        accumulate<false>(truth, location, w0, w0, estimate, joint, sums);
     }
 }
 
@@ -58,12 +57,11 @@ Sums sum_errors(const TruthInterpolator& truth, const EstimateInstants& instants
     const auto m = static_cast<std::int64_t>(whole);
     const HermiteWeights w0 = hermite_weights(s, h, r);
     const HermiteWeights w1 = WithDerivatives ? hermite_weights(s, h, r + 1) : w0;
-    const HermiteWeights w2 = WithDerivatives ? hermite_weights(s, h, r + 2) : w0;
     const auto last_interval = static_cast<std::int64_t>(truth.report_count()) - 2;
     for (std::size_t k = 0; k < instants.count; ++k) {
         const std::int64_t i = instants.report_index[k] + m;
         if (i >= 0 && i <= last_interval) {
-            accumulate<WithDerivatives>(truth, {static_cast<std::size_t>(i), s}, w0, w1, w2,
+            accumulate<WithDerivatives>(truth, {static_cast<std::size_t>(i), s}, w0, w1,
                                         estimates.at(k), joint, sums);
         } else {
             // The last report itself (s == 0 one past the last interval) or a time the caller

@@ -2,10 +2,14 @@
 // first two derivatives in the shift: the function the delay search minimizes.
 //
 //   f(tau)   = mean_k (xhat_k - x(t_k - tau))^2
-//   f'(tau)  = 2 mean_k e_k x'(t_k - tau)                  (e_k = xhat_k - x(t_k - tau))
-//   f''(tau) = 2 mean_k (x'(t_k - tau)^2 - e_k x''(t_k - tau))
+//   f'(tau)  = 2 mean_k e_k x'(t_k - tau)          (e_k = xhat_k - x(t_k - tau))
+//   f''(tau) ~ 2 mean_k x'(t_k - tau)^2            (Gauss-Newton: the exact f'' also has
+//                                                   -2 mean_k e_k x''(t_k - tau))
 // where x is the truth interpolant's derivative of order r (1: velocity, 2: acceleration) and
-// x', x'' its next derivatives, all from one quintic Hermite interpolant.
+// x' the next one, from one quintic Hermite interpolant. The Gauss-Newton curvature is always
+// >= 0 and avoids x'' (for accelerations the interpolant's 4th derivative, which amplifies
+// the truth's rounding by ~720/h^4); the term it drops averages out when the errors are
+// uncorrelated with x'' and vanishes at a perfect fit.
 #pragma once
 
 #include "series/truth_interpolation.hpp"
@@ -34,7 +38,7 @@ struct EstimateValues {
 struct ShiftedError {
     double mean_squared = 0.0;  // f
     double slope = 0.0;         // f'  (per s)
-    double curvature = 0.0;     // f'' (per s^2)
+    double curvature = 0.0;     // Gauss-Newton f'' (per s^2)
 };
 
 // f (and, if with_derivatives, f' and f'') for one joint at shift tau_s. Every t_k - tau_s must

@@ -56,18 +56,25 @@ std::string seconds_text(double t_s) {
     return text;
 }
 
+// h^e for e in [-4, 2], with h^0 = 1 exactly (so that at a report time the reported value is
+// returned bit for bit).
+double power_of_step(double h_s, int e) {
+    double value = 1.0;
+    for (int i = 0; i < (e < 0 ? -e : e); ++i) value *= h_s;
+    return e < 0 ? 1.0 / value : value;
+}
+
 }  // namespace
 
 HermiteWeights hermite_weights(double s, double h_s, int derivative_order) {
     const BasisValues b = basis(s, derivative_order);
     // d^r/dt^r = h^-r d^r/ds^r; the data terms carry h (velocity) and h^2 (acceleration).
-    double inverse_h_power = 1.0;  // h^-r
-    for (int i = 0; i < derivative_order; ++i) inverse_h_power /= h_s;
-    const double velocity_scale = h_s * inverse_h_power;          // h^(1-r)
-    const double acceleration_scale = h_s * h_s * inverse_h_power;  // h^(2-r)
+    const double position_scale = power_of_step(h_s, -derivative_order);
+    const double velocity_scale = power_of_step(h_s, 1 - derivative_order);
+    const double acceleration_scale = power_of_step(h_s, 2 - derivative_order);
     HermiteWeights w;
     w.base = derivative_order == 0 ? 1.0 : 0.0;
-    w.q_difference = b.h5 * inverse_h_power;
+    w.q_difference = b.h5 * position_scale;
     w.velocity_start = b.h1 * velocity_scale;
     w.acceleration_start = b.h2 * acceleration_scale;
     w.velocity_end = b.h4 * velocity_scale;

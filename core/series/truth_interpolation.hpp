@@ -8,7 +8,9 @@
 // values, which keeps velocity and acceleration free of cancellation error). Velocity and
 // acceleration are p' and p'': one interpolant whose derivatives are mutually consistent.
 // The error is O(h^6 q^(6)) for q: below 1e-12 rad for a 1 Hz sine reported at 10 kHz
-// (tests/sensor/test_truth_interpolation.cpp). C++17-compatible.
+// (tests/sensor/test_truth_interpolation.cpp). The derivatives amplify the truth's own
+// rounding: an error e in one reported q shows as up to ~6e/h^2 in qdd (3e-7 rad/s^2 for
+// e = 5e-16 rad at 10 kHz), far below any estimator's error. C++17-compatible.
 #pragma once
 
 #include "series/kinematic_series.hpp"

@@ -1,0 +1,11 @@
+# The sensor model and the truth interpolation it samples with.
+estbench_add_test(sensor_tests
+  SOURCES
+    test_portable_random.cpp
+    test_truth_interpolation.cpp
+    test_measure_sampling.cpp
+    test_measure_noise.cpp
+    test_measure_drops.cpp
+    test_measure_determinism.cpp
+    test_sensor_yaml.cpp
+  LIBRARIES estbench_sensor yaml-cpp)
