@@ -1,0 +1,172 @@
+// The estimator shared by foaw_endfit and foaw_bestfit: parameters, sample intake, and the two
+// FOAW passes per joint, parameterized by the window method (end-fit or best-fit).
+//
+//   velocity      v_k = slope of the window chosen on the positions, band d
+//   acceleration  a_k = slope of the window chosen, by the same method, on the velocity
+//                 estimates v_k, v_{k-1}, ...; each velocity carries its own band, by default
+//                 its worst-case error bound d * g(window) (g = 2/W for end-fit, the
+//                 least-squares slope-error gain for best-fit; see slope_error_gain), or a
+//                 fixed band set by the acceleration_band parameter
+//   position      the measurement y_k
+//
+// Both passes use the last window_max + 1 received samples at their actual times. A gap
+// (missed_samples > 0) is not special: the window then spans more time. Until two samples
+// exist the velocity is 0, until three the acceleration is 0: the declared warm-up is 2.
+#pragma once
+
+#include "foaw_common/sample_history.hpp"
+#include "foaw_common/window_choice.hpp"
+
+#include <estbench/estimator.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace estbench::foaw {
+
+inline constexpr std::uint32_t kWarmupSamples = 2;
+inline constexpr double kDefaultWindowMax = 16;
+
+// Parameters every FOAW plugin declares, in this order, before its own.
+inline std::vector<Parameter> common_parameters() {
+    return {
+        {"band", "rad", 0.0, 0.0, 100.0,
+         "band d of the window test (|noise| <= d); 0 = the sensor's noise bound plus half its "
+         "quantization step"},
+        {"window_max", "samples", kDefaultWindowMax, 1.0, 4096.0,
+         "window cap n_max in intervals (a window holds samples y_k..y_{k-n}); velocity and "
+         "acceleration alike"},
+        {"acceleration_band", "rad/s", 0.0, 0.0, 1e6,
+         "band of the acceleration FOAW on the velocity estimates; 0 = each velocity's own "
+         "worst-case error bound d*g(window)"},
+    };
+}
+
+inline std::string format_number(double value) {
+    std::ostringstream text;
+    text.precision(17);
+    text << value;
+    return text.str();
+}
+
+// A parameter that must hold a whole number (the host checked the range only).
+inline long whole_parameter(const Setup& setup, const std::string& id, const char* name) {
+    const double value = setup.parameter(name);
+    if (value != std::floor(value))
+        throw std::invalid_argument(id + ": parameter " + name + " must be a whole number, got " +
+                                    format_number(value));
+    return static_cast<long>(value);
+}
+
+// The band d: the parameter, or the sensor's error bound (noise bound + half a quantization
+// step, the largest error of a rounded reading). Throws when neither is known or d is 0.
+inline double resolve_band(const Setup& setup, const std::string& id) {
+    const double set = setup.parameter("band");
+    if (set > 0.0) return set;
+    const SensorInfo& sensor = setup.sensor();
+    if (!sensor.noise_bound_rad && !sensor.quantization_step_rad)
+        throw std::invalid_argument(
+            id + ": no band d: the sensor declares no noise bound and band = 0; set band=<rad> "
+                 "(e.g. --set band=0.026) or give the sensor's noise bound (--noise-bound)");
+    const double band = sensor.noise_bound_rad.value_or(0.0) +
+                        0.5 * sensor.quantization_step_rad.value_or(0.0);
+    if (!(band > 0.0))
+        throw std::invalid_argument(id + ": the sensor declares a noise bound of 0 and no "
+                                         "quantization, so the band d would be 0; set band=<rad>");
+    return band;
+}
+
+// Method: { template <class Band> WindowChoice choose(const SeriesWindow&, const Band&) const;
+//           double slope_error_gain(const double* dt, std::size_t intervals) const; }
+template <class Method>
+class FoawEstimator : public Estimator {
+public:
+    FoawEstimator(const Setup& setup, const std::string& id, Method method)
+        : id_(id), method_(method), band_(resolve_band(setup, id)),
+          fixed_acceleration_band_(setup.parameter("acceleration_band")),
+          window_max_(static_cast<std::size_t>(whole_parameter(setup, id, "window_max"))),
+          capacity_(window_max_ + 1), times_(capacity_), steps_(window_max_) {
+        for (std::size_t j = 0; j < setup.joint_count(); ++j) {
+            positions_.emplace_back(capacity_);
+            velocities_.emplace_back(capacity_);
+            velocity_bands_.emplace_back(capacity_);
+        }
+    }
+
+    void update(const Sample& sample, Estimate& estimate) override {
+        check(sample);
+        times_.push(sample.time_s);
+        previous_time_s_ = sample.time_s;
+        if (stored_ < capacity_) ++stored_;
+        const std::size_t intervals = stored_ - 1;
+        steps_.update(times_.newest_first(), intervals);
+        if (intervals >= 1 && velocities_stored_ < capacity_) ++velocities_stored_;
+
+        for (std::size_t c = 0; c < positions_.size(); ++c) {
+            const double y = sample.position_rad[c];
+            positions_[c].push(y);
+            estimate.position_rad[c] = y;
+            double velocity = 0.0;
+            double acceleration = 0.0;
+            if (intervals >= 1) {
+                const SeriesWindow position_window{positions_[c].newest_first(), steps_.dt(),
+                                                   steps_.inv_dt(), intervals};
+                const WindowChoice v = method_.choose(position_window, ConstantBand{band_});
+                velocity = v.slope;
+                velocities_[c].push(velocity);
+                velocity_bands_[c].push(fixed_acceleration_band_ > 0.0
+                                            ? fixed_acceleration_band_
+                                            : band_ * method_.slope_error_gain(steps_.dt(),
+                                                                               v.intervals));
+                if (velocities_stored_ >= 2) {
+                    const SeriesWindow velocity_window{velocities_[c].newest_first(), steps_.dt(),
+                                                       steps_.inv_dt(), velocities_stored_ - 1};
+                    acceleration =
+                        method_
+                            .choose(velocity_window,
+                                    PerSampleBand{velocity_bands_[c].newest_first()})
+                            .slope;
+                }
+            }
+            estimate.velocity_rad_s[c] = velocity;
+            estimate.acceleration_rad_s2[c] = acceleration;
+        }
+    }
+
+private:
+    void check(const Sample& sample) const {
+        if (stored_ > 0 && !(sample.time_s > previous_time_s_))
+            throw std::invalid_argument(id_ + ": timestamps must strictly increase: t = " +
+                                        format_number(sample.time_s) + " s after " +
+                                        format_number(previous_time_s_) + " s");
+        if (!std::isfinite(sample.time_s))
+            throw std::invalid_argument(id_ + ": the timestamp is not finite");
+        for (std::size_t c = 0; c < sample.position_rad.size(); ++c)
+            if (!std::isfinite(sample.position_rad[c]))
+                throw std::invalid_argument(id_ + ": the position of joint " +
+                                            std::to_string(c + 1) + " is not finite at t = " +
+                                            format_number(sample.time_s) + " s");
+    }
+
+    std::string id_;
+    Method method_;
+    double band_;                     // rad
+    double fixed_acceleration_band_;  // rad/s; 0 = derived per velocity estimate
+    std::size_t window_max_;          // intervals
+    std::size_t capacity_;            // samples kept: window_max + 1
+    MirroredRing times_;              // s
+    TimeSteps steps_;
+    std::vector<MirroredRing> positions_;       // rad, per joint
+    std::vector<MirroredRing> velocities_;      // rad/s, per joint
+    std::vector<MirroredRing> velocity_bands_;  // rad/s, per joint
+    std::size_t stored_ = 0;             // samples in the history
+    std::size_t velocities_stored_ = 0;  // velocity estimates in the history
+    double previous_time_s_ = 0.0;
+};
+
+}  // namespace estbench::foaw

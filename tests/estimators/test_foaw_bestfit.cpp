@@ -1,0 +1,149 @@
+// foaw_bestfit plugin, loaded through the host: exact slopes on ramps, least-squares slopes and
+// exact accelerations on parabolas, both band tests, irregular times and gaps, and the
+// velocity precision of the two band tests on the noisy sine of estimators.md.
+#include "estimators/plugin_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace estbench::test {
+namespace {
+
+constexpr const char* kId = "foaw_bestfit";
+
+double ramp(double t) { return 0.7 + 1.3 * t; }                      // rad; 1.3 rad/s
+double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad; -0.7 rad/s^2
+
+RunOptions with_bound(double bound_rad, std::map<std::string, double> settings = {}) {
+    RunOptions options;
+    options.sensor.noise_bound_rad = bound_rad;
+    options.settings = std::move(settings);
+    return options;
+}
+
+TEST(FoawBestFitPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
+    const PluginInfo& info = built_plugin(kId)->info();
+    EXPECT_TRUE(info.is_causal);
+    EXPECT_FALSE(info.reports_variance);
+    EXPECT_EQ(info.warmup_samples, 2u);
+    struct Expected { const char* name; const char* unit; double def, lo, hi; };
+    const Expected expected[] = {
+        {"band", "rad", 0.0, 0.0, 100.0},
+        {"window_max", "samples", 16.0, 1.0, 4096.0},
+        {"acceleration_band", "rad/s", 0.0, 0.0, 1e6},
+        {"band_test", "", 0.0, 0.0, 1.0},
+    };
+    ASSERT_EQ(info.parameters.size(), std::size(expected));
+    for (const Expected& e : expected) {
+        const ParameterInfo* p = find_parameter(info, e.name);
+        ASSERT_NE(p, nullptr) << e.name;
+        EXPECT_EQ(p->unit, e.unit) << e.name;
+        EXPECT_EQ(p->default_value, e.def) << e.name;
+        EXPECT_EQ(p->min_value, e.lo) << e.name;
+        EXPECT_EQ(p->max_value, e.hi) << e.name;
+        EXPECT_FALSE(p->documentation.empty()) << e.name;
+    }
+}
+
+TEST(FoawBestFitPlugin, ExactSlopeOnRampsWithRegularIrregularAndGappedTimes) {
+    const Signal regular = sample_signal(regular_times(200), ramp);
+    const Signal irregular =
+        drop_samples(sample_signal(jittered_times(300, 0.45, 4), ramp), {50, 51, 52, 53, 180});
+    for (const Signal* s : {&regular, &irregular}) {
+        for (double test : {0.0, 1.0}) {
+            const Trace out = run_plugin(kId, *s, with_bound(0.026, {{"band_test", test}}));
+            for (std::size_t k = 1; k < s->samples(); ++k) {
+                EXPECT_NEAR(out.velocity[0][k], 1.3, 1e-10) << "band_test " << test << ", k = " << k;
+                if (k >= 2) {
+                    EXPECT_NEAR(out.acceleration[0][k], 0.0, 1e-7) << "k = " << k;
+                }
+            }
+        }
+    }
+}
+
+// With a wide band every window passes. For equal steps the least-squares slope of a parabola
+// is its derivative at the window's mean time, 0.9 - 0.7 (t_k - W/2); those velocities lie on
+// a line of slope 2 c2, so the acceleration is exact once they fill a window.
+TEST(FoawBestFitPlugin, ParabolaGivesTheMidWindowSlopeAndTheExactAcceleration) {
+    const Signal s = sample_signal(regular_times(120), parabola);
+    for (double test : {0.0, 1.0}) {
+        const Trace out = run_plugin(kId, s, with_bound(0.026, {{"band", 1.0}, {"band_test", test}}));
+        for (std::size_t k = 1; k < s.samples(); ++k) {
+            const std::size_t start = k < 16 ? 0 : k - 16;
+            const double mid_time = 0.5 * (s.time_s[k] + s.time_s[start]);
+            EXPECT_NEAR(out.velocity[0][k], 0.9 - 0.7 * mid_time, 1e-10) << "k = " << k;
+            if (k >= 32) {
+                EXPECT_NEAR(out.acceleration[0][k], -0.7, 1e-8) << "k = " << k;
+            }
+        }
+    }
+}
+
+// The newest sample alone off by 0.05 rad, d = 0.026: the least-squares line passes window 5
+// (slope delta/(7T)); the line through the newest sample passes window 2 (slope delta/(2T)).
+// test_foaw_window.cpp derives both.
+TEST(FoawBestFitPlugin, BandTestsDifferOnAnOutlierAtTheNewestSample) {
+    Signal s = sample_signal(regular_times(30), [](double) { return 0.0; });
+    s.position_rad[0][29] = 0.05;
+    const Trace ls = run_plugin(kId, s, with_bound(0.026));
+    EXPECT_NEAR(ls.velocity[0][29], 0.05 / (7 * kOddPeriod_s), 1e-12);
+    const Trace anchored = run_plugin(kId, s, with_bound(0.026, {{"band_test", 1}}));
+    EXPECT_NEAR(anchored.velocity[0][29], 0.05 / (2 * kOddPeriod_s), 1e-12);
+}
+
+// estimators.md: on a noisy 0.5 Hz sine at 50 Hz, d = 0.026, cap 16, velocity RMSE was about
+// 0.80 rad/s with the line anchored at y_k and 0.48 rad/s with the least-squares line. An
+// amplitude of 0.65 rad reproduces both (measured: 0.800 and 0.482 over 6 joints x 20 s;
+// 0.813 and 0.483 over 60 s). At 1 rad they are 0.82 and 0.56: the least-squares figure grows
+// with the amplitude, the anchored one hardly moves.
+TEST(FoawBestFitPlugin, ReproducesTheVelocityRmseOfBothBandTestsOnTheNoisySine) {
+    const double amplitude = 0.65, omega = 2 * M_PI * 0.5, d = 0.026;
+    const std::vector<double> times = regular_times(1000, 0.02, 0.3);
+    Signal s;
+    s.time_s = times;
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {  // six joints, six noise streams
+        UniformNoise noise(d, 500 + seed);
+        std::vector<double> y;
+        for (double t : times) y.push_back(amplitude * std::sin(omega * t) + noise());
+        s.position_rad.push_back(y);
+    }
+    auto velocity_rmse = [&](const std::string& id, std::map<std::string, double> settings) {
+        const Trace out = run_plugin(id, s, with_bound(d, std::move(settings)));
+        std::vector<double> errors;
+        for (std::size_t c = 0; c < s.joints(); ++c)
+            for (std::size_t k = 20; k < s.samples(); ++k)
+                errors.push_back(out.velocity[c][k] - amplitude * omega * std::cos(omega * times[k]));
+        return rms(errors);
+    };
+    const double least_squares = velocity_rmse(kId, {});
+    const double anchored = velocity_rmse(kId, {{"band_test", 1}});
+    const double end_fit = velocity_rmse("foaw_endfit", {});
+    std::cout << "velocity RMSE (rad/s): best-fit least-squares line " << least_squares
+              << ", best-fit anchored at y_k " << anchored << ", end-fit " << end_fit << "\n";
+    EXPECT_NEAR(anchored, 0.80, 0.02);
+    EXPECT_NEAR(least_squares, 0.48, 0.02);
+    EXPECT_LT(least_squares, end_fit);
+}
+
+TEST(FoawBestFitPlugin, RejectsMissingBandAndFractionalBandTest) {
+    const Signal s = sample_signal(regular_times(3), ramp);
+    try {
+        run_plugin(kId, s, RunOptions{});
+        ADD_FAILURE() << "expected an error";
+    } catch (const PluginError& e) {
+        EXPECT_NE(std::string(e.what()).find("no band d"), std::string::npos) << e.what();
+    }
+    try {
+        run_plugin(kId, s, with_bound(0.026, {{"band_test", 0.5}}));
+        ADD_FAILURE() << "expected an error";
+    } catch (const PluginError& e) {
+        EXPECT_NE(std::string(e.what()).find("band_test must be a whole number"), std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace estbench::test

@@ -1,0 +1,254 @@
+// kalman plugin, loaded through the host: the steady state of estimators.md, exact tracking of
+// parabolas (the triple integrator's model), the covariance recursion over irregular steps and
+// gaps for both noise models, R and P0 from the sensor and the parameters, and bad input.
+#include "estimators/plugin_runner.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace estbench::test {
+namespace {
+
+constexpr const char* kId = "kalman";
+constexpr double kPaperBound_rad = 0.026;
+
+RunOptions paper_sensor(std::map<std::string, double> settings = {}) {
+    RunOptions options;
+    options.settings = std::move(settings);
+    options.sensor.noise_bound_rad = kPaperBound_rad;
+    return options;
+}
+
+double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad
+
+TEST(KalmanPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
+    const PluginInfo& info = built_plugin(kId)->info();
+    EXPECT_TRUE(info.is_causal);
+    EXPECT_TRUE(info.reports_variance);
+    EXPECT_EQ(info.warmup_samples, 50u);
+    struct Expected { const char* name; const char* unit; double def, lo, hi; };
+    const Expected expected[] = {
+        {"q", "(rad/s^2)^2", 0.01, 0.0, 1e12},
+        {"noise_model", "", 0.0, 0.0, 1.0},
+        {"q_c", "(rad/s^3)^2/Hz", 0.5, 0.0, 1e15},
+        {"r", "rad^2", 0.0, 0.0, 1e6},
+        {"initial_velocity_std", "rad/s", 10.0, 0.0, 1e6},
+        {"initial_acceleration_std", "rad/s^2", 100.0, 0.0, 1e9},
+    };
+    ASSERT_EQ(info.parameters.size(), std::size(expected));
+    for (const Expected& e : expected) {
+        const ParameterInfo* p = find_parameter(info, e.name);
+        ASSERT_NE(p, nullptr) << e.name;
+        EXPECT_EQ(p->unit, e.unit) << e.name;
+        EXPECT_EQ(p->default_value, e.def) << e.name;
+        EXPECT_EQ(p->min_value, e.lo) << e.name;
+        EXPECT_EQ(p->max_value, e.hi) << e.name;
+        EXPECT_FALSE(p->documentation.empty()) << e.name;
+    }
+}
+
+// At 50 Hz, q = 0.01, d = 0.026 (estimators.md, checked): K = [0.24215, 1.67591, 5.79933],
+// posterior sigma = (0.0073869, 0.064146, 0.38012). Zero measurements keep the state at 0
+// while P converges; a unit impulse then moves the state by exactly K.
+TEST(KalmanPlugin, SteadyStateGainAndSigmaMatchTheReference) {
+    const std::size_t n = 3001;
+    Signal s = sample_signal(regular_times(n, 0.02, 0.0), [](double) { return 0.0; });
+    s.position_rad[0][n - 1] = 1.0;
+    const Trace out = run_plugin(kId, s, paper_sensor());
+    const std::size_t before = n - 2;
+    EXPECT_EQ(out.position[0][before], 0.0);
+    EXPECT_NEAR(out.position[0][n - 1], 0.24215, 5e-6);
+    EXPECT_NEAR(out.velocity[0][n - 1], 1.67591, 5e-6);
+    EXPECT_NEAR(out.acceleration[0][n - 1], 5.79933, 5e-6);
+    // 0.00738685 (to 6 significant digits) is quoted as 0.0073869 after rounding once more.
+    EXPECT_NEAR(std::sqrt(out.position_variance[0][before]), 0.00738685, 5e-9);
+    EXPECT_NEAR(std::sqrt(out.position_variance[0][before]), 0.0073869, 1e-7);
+    EXPECT_NEAR(std::sqrt(out.velocity_variance[0][before]), 0.064146, 5e-7);
+    EXPECT_NEAR(std::sqrt(out.acceleration_variance[0][before]), 0.38012, 5e-6);
+    // The continuous model with q_c = q / T is the same filter to 5 digits in K at 50 Hz.
+    const Trace jerk = run_plugin(kId, s, paper_sensor({{"noise_model", 1}, {"q_c", 0.5}}));
+    EXPECT_NEAR(jerk.position[0][n - 1], 0.24215, 5e-6);
+    EXPECT_NEAR(jerk.velocity[0][n - 1], 1.67591, 5e-6);
+    EXPECT_NEAR(jerk.acceleration[0][n - 1], 5.79933, 5e-6);
+}
+
+// A parabola is a trajectory of the triple integrator with zero process noise: once the
+// start-up error has decayed, the filter tracks it exactly, for both noise models.
+TEST(KalmanPlugin, TracksParabolaExactlyAfterStartup) {
+    const Signal s = sample_signal(regular_times(1500), parabola);
+    for (double model : {0.0, 1.0}) {
+        const Trace out = run_plugin(kId, s, paper_sensor({{"noise_model", model}}));
+        for (std::size_t k = 1000; k < s.samples(); ++k) {
+            const double t = s.time_s[k];
+            EXPECT_NEAR(out.position[0][k], parabola(t), 1e-10) << "k = " << k;
+            EXPECT_NEAR(out.velocity[0][k], 0.9 - 0.7 * t, 1e-9) << "k = " << k;
+            EXPECT_NEAR(out.acceleration[0][k], -0.7, 1e-8) << "k = " << k;
+        }
+    }
+}
+
+TEST(KalmanPlugin, TracksParabolaExactlyOverIrregularStepsAndGaps) {
+    const Signal full = sample_signal(jittered_times(1600, 0.4, 11), parabola);
+    const Signal s = drop_samples(full, {300, 301, 302, 303, 700, 1100, 1101});
+    const Trace out = run_plugin(kId, s, paper_sensor());
+    for (std::size_t k = 1000; k < s.samples(); ++k) {
+        const double t = s.time_s[k];
+        EXPECT_NEAR(out.velocity[0][k], 0.9 - 0.7 * t, 1e-9) << "k = " << k;
+        EXPECT_NEAR(out.acceleration[0][k], -0.7, 1e-8) << "k = " << k;
+    }
+}
+
+// The covariance the plugin reports, against the textbook recursion written out here:
+// P- = F P F' + Q(dt), K = P- H' / (H P- H' + R), P = (I - K H) P-, with
+// Q(dt) = diag(0, 0, q dt/T) (per step) or the white-jerk integral (continuous).
+Eigen::Matrix3d reference_q(int model, double q, double q_c, double period, double dt) {
+    Eigen::Matrix3d noise = Eigen::Matrix3d::Zero();
+    if (model == 0) {
+        noise(2, 2) = q * dt / period;
+    } else {
+        noise << std::pow(dt, 5) / 20, std::pow(dt, 4) / 8, std::pow(dt, 3) / 6,
+                 std::pow(dt, 4) / 8, std::pow(dt, 3) / 3, dt * dt / 2,
+                 std::pow(dt, 3) / 6, dt * dt / 2, dt;
+        noise *= q_c;
+    }
+    return noise;
+}
+
+void expect_covariance_follows_reference(int model, const Signal& s) {
+    const double period = 0.02, q = 0.03, q_c = 2.0, r = 1e-4;
+    RunOptions options;
+    options.nominal_period_s = period;
+    options.settings = {{"noise_model", model}, {"q", q}, {"q_c", q_c}, {"r", r},
+                        {"initial_velocity_std", 3.0}, {"initial_acceleration_std", 20.0}};
+    const Trace out = run_plugin(kId, s, options);
+    Eigen::Matrix3d p = Eigen::Vector3d(r, 9.0, 400.0).asDiagonal();
+    for (std::size_t k = 0; k < s.samples(); ++k) {
+        if (k > 0) {
+            const double dt = s.time_s[k] - s.time_s[k - 1];
+            Eigen::Matrix3d f;
+            f << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+            const Eigen::Matrix3d prior =
+                f * p * f.transpose() + reference_q(model, q, q_c, period, dt);
+            const Eigen::Vector3d gain = prior.col(0) / (prior(0, 0) + r);
+            Eigen::Matrix3d kh = Eigen::Matrix3d::Zero();
+            kh.col(0) = gain;
+            p = (Eigen::Matrix3d::Identity() - kh) * prior;
+        }
+        EXPECT_NEAR(out.position_variance[0][k], p(0, 0), 1e-9 * p(0, 0)) << "k = " << k;
+        EXPECT_NEAR(out.velocity_variance[0][k], p(1, 1), 1e-9 * p(1, 1)) << "k = " << k;
+        EXPECT_NEAR(out.acceleration_variance[0][k], p(2, 2), 1e-9 * p(2, 2)) << "k = " << k;
+    }
+}
+
+TEST(KalmanPlugin, CovarianceUsesTheActualStepForBothNoiseModels) {
+    const Signal full = sample_signal(jittered_times(400, 0.5, 3, 0.02, 0.0), parabola);
+    const Signal s = drop_samples(full, {50, 51, 52, 53, 54, 200});
+    for (int model : {0, 1}) {
+        SCOPED_TRACE(model);
+        expect_covariance_follows_reference(model, s);
+    }
+}
+
+TEST(KalmanPlugin, GapWidensTheReportedVariance) {
+    const Signal full = sample_signal(regular_times(400, 0.02, 0.0), parabola);
+    const Signal s = drop_samples(full, {300, 301, 302, 303, 304});
+    const Trace out = run_plugin(kId, s, paper_sensor());
+    const std::size_t after_gap = 300;  // the first sample after the gap, in the kept samples
+    ASSERT_EQ(s.missed_samples[after_gap], 5u);
+    EXPECT_GT(out.velocity_variance[0][after_gap], 1.3 * out.velocity_variance[0][after_gap - 1]);
+    EXPECT_GT(out.acceleration_variance[0][after_gap],
+              out.acceleration_variance[0][after_gap - 1]);
+}
+
+TEST(KalmanPlugin, StartsAtTheFirstMeasurementWithP0) {
+    const Signal s = sample_signal(regular_times(3), parabola);
+    const Trace out = run_plugin(kId, s, paper_sensor());
+    EXPECT_EQ(out.position[0][0], s.position_rad[0][0]);
+    EXPECT_EQ(out.velocity[0][0], 0.0);
+    EXPECT_EQ(out.acceleration[0][0], 0.0);
+    EXPECT_DOUBLE_EQ(out.position_variance[0][0], kPaperBound_rad * kPaperBound_rad / 3.0);
+    EXPECT_DOUBLE_EQ(out.velocity_variance[0][0], 100.0);
+    EXPECT_DOUBLE_EQ(out.acceleration_variance[0][0], 1e4);
+}
+
+TEST(KalmanPlugin, MeasurementVarianceFromSensorOrParameter) {
+    const Signal s = sample_signal(regular_times(2), parabola);
+    RunOptions quantized = paper_sensor();
+    quantized.sensor.quantization_step_rad = 0.01;
+    EXPECT_DOUBLE_EQ(run_plugin(kId, s, quantized).position_variance[0][0],
+                     0.026 * 0.026 / 3.0 + 0.01 * 0.01 / 12.0);
+    RunOptions only_steps;
+    only_steps.sensor.quantization_step_rad = 0.01;
+    EXPECT_DOUBLE_EQ(run_plugin(kId, s, only_steps).position_variance[0][0], 0.01 * 0.01 / 12.0);
+    RunOptions set_r;
+    set_r.settings = {{"r", 4e-6}};
+    EXPECT_DOUBLE_EQ(run_plugin(kId, s, set_r).position_variance[0][0], 4e-6);
+    EXPECT_DOUBLE_EQ(run_plugin(kId, s, paper_sensor({{"r", 4e-6}})).position_variance[0][0], 4e-6);
+}
+
+void expect_create_error(const RunOptions& options, const std::string& fragment) {
+    const Signal s = sample_signal(regular_times(2), parabola);
+    try {
+        run_plugin(kId, s, options);
+        ADD_FAILURE() << "expected an error containing '" << fragment << "'";
+    } catch (const PluginError& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+TEST(KalmanPlugin, RefusesToGuessTheMeasurementVariance) {
+    expect_create_error(RunOptions{}, "no measurement variance");
+    RunOptions noiseless;
+    noiseless.sensor.noise_bound_rad = 0.0;
+    expect_create_error(noiseless, "R would be 0");
+    expect_create_error(paper_sensor({{"noise_model", 0.5}}), "noise_model must be 0");
+}
+
+TEST(KalmanPlugin, RejectsNonIncreasingTimeAndNonFinitePositions) {
+    Signal back = sample_signal({0.0, 0.02, 0.02}, parabola);
+    try {
+        run_plugin(kId, back, paper_sensor());
+        ADD_FAILURE() << "expected an error";
+    } catch (const PluginError& e) {
+        EXPECT_NE(std::string(e.what()).find("strictly increase"), std::string::npos) << e.what();
+    }
+    Signal nan = sample_signal({0.0, 0.02, 0.04}, parabola);
+    nan.position_rad[0][2] = std::nan("");
+    try {
+        run_plugin(kId, nan, paper_sensor());
+        ADD_FAILURE() << "expected an error";
+    } catch (const PluginError& e) {
+        EXPECT_NE(std::string(e.what()).find("joint 1 is not finite"), std::string::npos)
+            << e.what();
+    }
+}
+
+// All joints share one covariance; each joint's state must still be its own.
+TEST(KalmanPlugin, JointsAreIndependent) {
+    const std::vector<double> times = jittered_times(500, 0.3, 5);
+    Signal six;
+    six.time_s = times;
+    for (std::size_t c = 0; c < 6; ++c) {
+        UniformNoise noise(0.026, 100 + c);
+        std::vector<double> y;
+        const double joint = static_cast<double>(c);
+        for (double t : times) y.push_back(std::sin((1.0 + joint) * t + joint) + noise());
+        six.position_rad.push_back(y);
+    }
+    const Trace all = run_plugin(kId, six, paper_sensor());
+    for (std::size_t c = 0; c < 6; ++c) {
+        Signal one;
+        one.time_s = times;
+        one.position_rad.push_back(six.position_rad[c]);
+        const Trace alone = run_plugin(kId, one, paper_sensor());
+        EXPECT_EQ(alone.velocity[0], all.velocity[c]) << "joint " << c;
+        EXPECT_EQ(alone.acceleration[0], all.acceleration[c]) << "joint " << c;
+        EXPECT_EQ(alone.velocity_variance[0], all.velocity_variance[c]) << "joint " << c;
+    }
+}
+
+}  // namespace
+}  // namespace estbench::test
