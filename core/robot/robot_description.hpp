@@ -51,6 +51,9 @@ struct RobotDescription {
         std::array<double, 3> origin_rpy_rad{};
     };
     std::vector<FixedJoint> fixed_joints;
+    // Movable URDF joints off the base-to-end-effector chain (e.g. fingers): listed in
+    // fixed_joints too, held rigid at their zero position.
+    std::vector<std::string> locked_joints;
     std::string end_effector_link;          // the frame that IK and FK refer to
     std::vector<double> home_q_rad;         // named "home" configuration from the side file
 

@@ -29,6 +29,11 @@ struct PayloadEvent {
     bool attach = true;
 };
 
+// Simbody's error-controlled integrators. CPodes BDF (Newton iteration) is the default: the
+// smoothed Coulomb friction is stiff near zero speed, which makes explicit Runge-Kutta take
+// many small steps whenever a joint rests.
+enum class IntegratorKind { cpodes_bdf, runge_kutta_merson };
+
 struct SimulationOptions {
     double report_rate_hz = 10000.0;  // truth reported at k / report_rate_hz exactly, k = 0, 1, ...
     double duration_s = 0.0;          // 0: the reference trajectory's duration
@@ -40,6 +45,20 @@ struct SimulationOptions {
     std::vector<double> initial_qd_rad_s;  // empty: the reference at t = 0 (zeros if no control)
     std::optional<PayloadSpec> payload;
     std::vector<PayloadEvent> payload_events;  // sorted by time
+    IntegratorKind integrator = IntegratorKind::cpodes_bdf;
+    // Computed-torque controller: desired acceleration qdd_ref + Kp e + Kd edot with
+    // Kp = wn^2, Kd = 2 wn (critically damped error dynamics if the model were exact).
+    double controller_natural_frequency_rad_s = 40.0;
+    // The controller feeds forward this fraction of the side file's friction, evaluated at the
+    // reference velocity (the real friction acts at the actual velocity): 0 = none, 1 = all.
+    // Only used when `friction` is on.
+    double friction_compensation = 0.8;
+    // true: every report time is also an integrator step end (no interpolation; slower, since
+    // steps can be no longer than the report period). false: the integrator takes its own
+    // steps and reports are its cubic Hermite dense output (the interpolation Simbody uses),
+    // with u-dot realized from the interpolated state.
+    bool report_at_step_ends = false;
+    bool record_energy = false;  // fill SimulationResult::mechanical_energy_j
 };
 
 struct SimulationResult {
@@ -49,6 +68,9 @@ struct SimulationResult {
     double max_tracking_error_rad = 0.0;  // max |q - q_ref| over all joints and reports
     long integrator_steps = 0;
     double wall_time_s = 0.0;
+    // Kinetic + gravitational potential energy (J, zero height at the base frame origin) at each
+    // report, when SimulationOptions::record_energy; it includes the payload while it is held.
+    std::vector<double> mechanical_energy_j;
 };
 
 // Thrown for a model or options the simulation cannot run (message says what and why).
