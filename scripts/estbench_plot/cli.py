@@ -1,0 +1,123 @@
+"""plot_results.py DIR: figures (DIR/figures/*.png) and the report page (DIR/report.md) of a
+run folder. Exit status: 0 done; 1 the folder lacks or holds bad data (the message names the
+file, line or column and what was expected); 2 bad command line."""
+
+import argparse
+import os
+import sys
+
+from . import rate_plot, time_plot, tradeoff_plot
+from .configurations import config_labels
+from .errors import RunFolderError
+from .rate_plot import make_rate_figure
+from .report import write_report
+from .run_folder import RunFolder, format_rate
+from .style import ConfigStyles, apply_style
+from .time_plot import make_time_figure, select_time_cells
+from .tradeoff_plot import make_tradeoff_figure
+
+PROGRAM = "plot_results"
+
+
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(
+        prog="plot_results.py",
+        description="Writes DIR/figures/*.png and DIR/report.md for an estbench run folder DIR "
+                    "(runs.csv, leaderboard.csv, provenance.json, estimates/, truth/). "
+                    "See docs/figures.md.")
+    parser.add_argument("directory", metavar="DIR", help="run folder written by `estbench run`")
+    time = parser.add_argument_group(
+        "time plots", "which kept cell to plot (default: the first kept scenario at the lowest "
+        "kept rate, its first sensor and lowest seed; the joint that moves most; the first 2.5 s)")
+    time.add_argument("--scenario", help="scenario name")
+    time.add_argument("--rate", type=float, metavar="HZ", help="sampling rate (Hz)")
+    time.add_argument("--sensor", help="sensor model name")
+    time.add_argument("--seed", type=int, help="sensor seed")
+    time.add_argument("--joint", type=int, metavar="N", help="joint number, 1-based")
+    time.add_argument("--window", type=float, nargs=2, metavar=("T0", "T1"),
+                      help="time window (s)")
+    time.add_argument("--all-kept", action="store_true",
+                      help="one time plot per kept scenario x rate x sensor (its lowest seed, "
+                           "or --seed) instead of one")
+    time.add_argument("--time-plots-only", action="store_true",
+                      help="write only the time plots (quick looks at kept cells); leaves the "
+                           "other figures and report.md as they are")
+    return parser.parse_args(argv)
+
+
+def _note(kind, text):
+    print(f"{PROGRAM}: {kind}: {text}", file=sys.stderr)
+
+
+def run(argv):
+    args = parse_arguments(argv)
+    try:
+        folder = RunFolder(args.directory)
+        # Options are checked before anything is drawn, so a typo costs no time.
+        cells = select_time_cells(folder, args.scenario, args.rate, args.sensor, args.seed,
+                                  args.all_kept)
+    except RunFolderError as error:
+        _note("error", error)
+        return 1
+    for warning in folder.warnings:
+        _note("warning", warning)
+    problems = list(folder.warnings)
+    errors = []
+
+    apply_style()
+    figures_dir = folder.path("figures")
+    os.makedirs(figures_dir, exist_ok=True)
+    configs = folder.configs()
+    styles = ConfigStyles(configs)
+    labels = config_labels(configs)
+
+    # Each figure is drawn on its own: a bad estimates file costs its time plot, not the rest.
+    time_figures = []
+    for cell in cells:
+        try:
+            time_figures.append(make_time_figure(folder, cell, styles, labels, figures_dir,
+                                                 args.joint, args.window))
+        except RunFolderError as error:
+            errors.append(f"time plot of {cell.describe()}: {error}")
+    if args.time_plots_only:
+        for error in errors:
+            _note("error", error)
+        for figure in time_figures:
+            print(os.path.join(figures_dir, figure["file"]))
+        print(f"{PROGRAM}: wrote {len(time_figures)} time plots to {figures_dir}")
+        return 1 if errors else 0
+
+    tradeoff_figures, rate_figures = [], []
+    for scenario, sensor in folder.scenario_sensor_pairs():
+        rates = folder.rates(scenario, sensor)
+        for rate in rates:
+            figure = make_tradeoff_figure(folder, scenario, rate, sensor, styles, labels,
+                                          figures_dir)
+            if figure and rate != rates[0]:
+                figure["fold"] = (f"{scenario} · sensor {sensor} at "
+                                  f"{', '.join(format_rate(r) for r in rates[1:])} Hz")
+            if figure:
+                tradeoff_figures.append(figure)
+        figure = make_rate_figure(folder, scenario, sensor, styles, labels, figures_dir)
+        if figure:
+            rate_figures.append(figure)
+
+    for error in errors:
+        _note("error", error)
+    sections = [
+        {"heading": "Estimates over time (as the paper's Figures 5 to 7)",
+         "intro": time_plot.HOW_TO_READ, "entries": time_figures},
+        {"heading": "Precision against delay", "intro": tradeoff_plot.HOW_TO_READ,
+         "entries": tradeoff_figures},
+        {"heading": "Error and cost against sampling rate", "intro": rate_plot.HOW_TO_READ,
+         "entries": rate_figures},
+    ]
+    report_path = folder.path("report.md")
+    write_report(folder, sections, problems + errors, report_path)
+    count = sum(len(section["entries"]) for section in sections)
+    print(f"{PROGRAM}: wrote {count} figures to {figures_dir} and {report_path}")
+    return 1 if errors else 0
+
+
+def main():
+    sys.exit(run(sys.argv[1:]))
