@@ -198,12 +198,15 @@ def write_csv(path, header, rows):
             writer.writerow([text(row.get(name)) for name in header])
 
 
-def write_kinematic(path, t, q, qd, qdd, variances=None):
+def write_kinematic(path, t, q, qd, qdd, variances=None, position_variance=True):
+    """Variances: q_var (if `position_variance`), qd_var and qdd_var columns. The schema allows
+    q_var; `estbench apply` writes only qd_var and qdd_var: the fixture has both kinds."""
     header = ["t"] + [f"{p}{j}" for p in ("q", "qd", "qdd") for j in range(1, JOINTS + 1)]
     blocks = [t[:, None], q, qd, qdd]
     if variances is not None:
-        header += [f"{p}{j}_var" for p in ("q", "qd", "qdd") for j in range(1, JOINTS + 1)]
-        blocks += [variances[0], variances[1], variances[2]]
+        kept = ("q", "qd", "qdd") if position_variance else ("qd", "qdd")
+        header += [f"{p}{j}_var" for p in kept for j in range(1, JOINTS + 1)]
+        blocks += [variances[("q", "qd", "qdd").index(p)] for p in kept]
     data = np.hstack(blocks)
     with open(path, "w", encoding="utf-8") as stream:
         stream.write(",".join(header) + "\n")
@@ -238,7 +241,7 @@ def main(out_dir):
                             name = (f"{scenario}_{int(rate)}hz_{sensor}_seed{seed}_{estimator}"
                                     f"{'_' + params.replace(';', '_') if params else ''}.csv")
                             write_kinematic(os.path.join(out_dir, "estimates", name), t,
-                                            *estimates)
+                                            *estimates, position_variance=scenario != "reach")
                             index.append(dict(base, file=name))
     write_csv(os.path.join(out_dir, "runs.csv"), RUNS_HEADER, runs)
     write_csv(os.path.join(out_dir, "estimates", "index.csv"),
