@@ -16,12 +16,8 @@ using namespace estbench;
 struct BestFitMethod {
     foaw::BandTest test = foaw::BandTest::least_squares_line;
 
-    template <class Band>
-    foaw::WindowChoice choose(const foaw::SeriesWindow& window, const Band& band) const {
+    foaw::WindowChoice choose(const foaw::SeriesWindow& window, double band) const {
         return foaw::bestfit_choose(window, test, band);
-    }
-    double slope_error_gain(const double* dt, std::size_t intervals) const {
-        return foaw::bestfit_slope_error_gain(dt, intervals);
     }
 };
 

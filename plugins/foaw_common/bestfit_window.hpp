@@ -26,8 +26,7 @@ namespace estbench::foaw {
 
 enum class BandTest { least_squares_line = 0, anchored_at_newest = 1 };
 
-template <class Band>
-WindowChoice bestfit_choose(const SeriesWindow& w, BandTest test, const Band& band) {
+inline WindowChoice bestfit_choose(const SeriesWindow& w, BandTest test, double band) {
     const double x_newest = w.value[0];
     // Sums over j = 0..i; sample 0 contributes tau = xi = 0.
     double sum_t = 0.0, sum_tt = 0.0, sum_x = 0.0, sum_tx = 0.0;
@@ -49,7 +48,7 @@ WindowChoice bestfit_choose(const SeriesWindow& w, BandTest test, const Band& ba
                 const double intercept = (sum_x - slope * sum_t) / n;  // the line at t_k
                 for (std::size_t j = 0; j <= i && passes; ++j) {
                     const double residual = (w.value[j] - x_newest) - (intercept - slope * w.dt[j]);
-                    passes = within_band(residual, band(j));
+                    passes = within_band(residual, band);
                 }
             }
         }
@@ -58,23 +57,6 @@ WindowChoice bestfit_choose(const SeriesWindow& w, BandTest test, const Band& ba
         choice.intervals = static_cast<std::uint32_t>(i);
     }
     return choice;
-}
-
-// The largest slope error that errors within +-1 on every sample can cause in the least-squares
-// slope of window `intervals`: sum_j |tau_j - mean| / sum_j (tau_j - mean)^2 (1/s). For one
-// interval of length W it is 2/W, the end-fit value.
-inline double bestfit_slope_error_gain(const double* dt, std::size_t intervals) {
-    const double n = static_cast<double>(intervals + 1);
-    double mean = 0.0;
-    for (std::size_t j = 0; j <= intervals; ++j) mean -= dt[j];
-    mean /= n;
-    double sum_abs = 0.0, sum_sq = 0.0;
-    for (std::size_t j = 0; j <= intervals; ++j) {
-        const double deviation = -dt[j] - mean;
-        sum_abs += std::fabs(deviation);
-        sum_sq += deviation * deviation;
-    }
-    return sum_abs / sum_sq;
 }
 
 }  // namespace estbench::foaw

@@ -3,12 +3,12 @@
 //
 //   plain, O(n^2) per sample:   for i = 1, 2, ..., n:
 //       b_i = (x_k - x_{k-i}) / (t_k - t_{k-i})
-//       window i passes when |x_{k-j} - (x_k - b_i (t_k - t_{k-j}))| <= d_j for j = 1..i-1
+//       window i passes when |x_{k-j} - (x_k - b_i (t_k - t_{k-j}))| <= d for j = 1..i-1
 //       (i = 1 has no such j and always passes); at the first window that fails, return the
 //       slope of the previous one; if every window up to the cap passes, return b_n.
 //
 //   incremental, O(n) per sample: sample j passes exactly when b lies in an interval
-//       [lo_j, hi_j] ~ [(x_k - x_{k-j} - d_j) / dt_j, (x_k - x_{k-j} + d_j) / dt_j],
+//       [lo_j, hi_j] ~ [(x_k - x_{k-j} - d) / dt_j, (x_k - x_{k-j} + d) / dt_j],
 //       so window i passes when b_i lies in the intersection of the intervals of j < i, which
 //       grows by one interval per window: keep its running max(lo) and min(hi).
 //
@@ -17,7 +17,7 @@
 // is a non-decreasing function of b (each rounded operation is monotonic), so the set of
 // doubles b that pass sample j is exactly an interval. Its computed end points lo_j, hi_j are
 // within 4.1 u A_j / dt_j of the real ones, and F_j is within 5.1 u A_j of the exact residual,
-// where u = 2^-53 and A_j = |x_k| + |x_{k-j}| + d_j. The incremental algorithm widens and
+// where u = 2^-53 and A_j = |x_k| + |x_{k-j}| + d. The incremental algorithm widens and
 // narrows each interval by m_j = 2^-48 A_j / dt_j (= 32 u A_j / dt_j, three times the sum of
 // those errors): a slope inside every narrowed interval certainly passes the plain test, a slope
 // outside some widened interval certainly fails it, and a slope in between (a sample within
@@ -44,8 +44,7 @@ inline double endfit_slope(const SeriesWindow& w, std::size_t i) {
 }
 
 // The plain O(n^2) reference.
-template <class Band>
-WindowChoice endfit_plain(const SeriesWindow& w, const Band& band) {
+inline WindowChoice endfit_plain(const SeriesWindow& w, double band) {
     WindowChoice choice{endfit_slope(w, 1), 1, 0};
     for (std::size_t i = 2; i <= w.intervals; ++i) {
         const double slope = endfit_slope(w, i);
@@ -66,12 +65,12 @@ public:
     static constexpr double kMarginScale = 0x1p-48;
     static constexpr double kMarginFloor = 1e-300;
 
-    void add(double x_newest, double x_j, double band_j, double inv_dt_j) {
+    void add(double x_newest, double x_j, double band, double inv_dt_j) {
         const double rise = x_newest - x_j;
-        const double lo = (rise - band_j) * inv_dt_j;
-        const double hi = (rise + band_j) * inv_dt_j;
+        const double lo = (rise - band) * inv_dt_j;
+        const double hi = (rise + band) * inv_dt_j;
         const double margin =
-            (kMarginScale * ((std::fabs(x_newest) + std::fabs(x_j)) + band_j) + kMarginFloor) *
+            (kMarginScale * ((std::fabs(x_newest) + std::fabs(x_j)) + band) + kMarginFloor) *
             inv_dt_j;
         lo_plus_ = std::max(lo_plus_, lo + margin);
         lo_minus_ = std::max(lo_minus_, lo - margin);
@@ -94,13 +93,12 @@ private:
 };
 
 // The O(n) algorithm: same window, same slope as endfit_plain for every input.
-template <class Band>
-WindowChoice endfit_incremental(const SeriesWindow& w, const Band& band) {
+inline WindowChoice endfit_incremental(const SeriesWindow& w, double band) {
     const double x_newest = w.value[0];
     WindowChoice choice{endfit_slope(w, 1), 1, 0};
     SlopeIntervals intervals;
     for (std::size_t i = 2; i <= w.intervals; ++i) {
-        intervals.add(x_newest, w.value[i - 1], band(i - 1), w.inv_dt[i - 1]);
+        intervals.add(x_newest, w.value[i - 1], band, w.inv_dt[i - 1]);
         const double slope = endfit_slope(w, i);
         SlopeIntervals::Verdict verdict = intervals.classify(slope);
         if (verdict == SlopeIntervals::Verdict::undecided) {

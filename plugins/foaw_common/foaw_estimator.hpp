@@ -2,11 +2,12 @@
 // FOAW passes per joint, parameterized by the window method (end-fit or best-fit).
 //
 //   velocity      v_k = slope of the window chosen on the positions, band d
-//   acceleration  a_k = slope of the window chosen, by the same method, on the velocity
-//                 estimates v_k, v_{k-1}, ...; each velocity carries its own band, by default
-//                 its worst-case error bound d * g(window) (g = 2/W for end-fit, the
-//                 least-squares slope-error gain for best-fit; see slope_error_gain), or a
-//                 fixed band set by the acceleration_band parameter
+//   acceleration  a_k = slope of the window chosen, by the same method and with the same
+//                 cap, on the velocity estimates v_k, v_{k-1}, ... with band d_v: the
+//                 acceleration_band parameter, or by default 2d/T (T the nominal period), the
+//                 bound that errors within +-d put on every velocity estimate (a slope over a
+//                 window of duration W >= T errs by at most 2d/W; the least-squares slope by
+//                 less), as d bounds every position error
 //   position      the measurement y_k
 //
 // Both passes use the last window_max + 1 received samples at their actual times. A gap
@@ -42,8 +43,8 @@ inline std::vector<Parameter> common_parameters() {
          "window cap n_max in intervals (a window holds samples y_k..y_{k-n}); velocity and "
          "acceleration alike"},
         {"acceleration_band", "rad/s", 0.0, 0.0, 1e6,
-         "band of the acceleration FOAW on the velocity estimates; 0 = each velocity's own "
-         "worst-case error bound d*g(window)"},
+         "band of the acceleration FOAW on the velocity estimates; 0 = 2d/T, the bound on every "
+         "velocity's error (T: nominal period)"},
     };
 }
 
@@ -81,20 +82,20 @@ inline double resolve_band(const Setup& setup, const std::string& id) {
     return band;
 }
 
-// Method: { template <class Band> WindowChoice choose(const SeriesWindow&, const Band&) const;
-//           double slope_error_gain(const double* dt, std::size_t intervals) const; }
+// Method: { WindowChoice choose(const SeriesWindow&, double band) const; }
 template <class Method>
 class FoawEstimator : public Estimator {
 public:
     FoawEstimator(const Setup& setup, const std::string& id, Method method)
         : id_(id), method_(method), band_(resolve_band(setup, id)),
-          fixed_acceleration_band_(setup.parameter("acceleration_band")),
+          velocity_band_(setup.parameter("acceleration_band") > 0.0
+                             ? setup.parameter("acceleration_band")
+                             : 2.0 * band_ / setup.nominal_period_s()),
           window_max_(static_cast<std::size_t>(whole_parameter(setup, id, "window_max"))),
           capacity_(window_max_ + 1), times_(capacity_), steps_(window_max_) {
         for (std::size_t j = 0; j < setup.joint_count(); ++j) {
             positions_.emplace_back(capacity_);
             velocities_.emplace_back(capacity_);
-            velocity_bands_.emplace_back(capacity_);
         }
     }
 
@@ -116,21 +117,12 @@ public:
             if (intervals >= 1) {
                 const SeriesWindow position_window{positions_[c].newest_first(), steps_.dt(),
                                                    steps_.inv_dt(), intervals};
-                const WindowChoice v = method_.choose(position_window, ConstantBand{band_});
-                velocity = v.slope;
+                velocity = method_.choose(position_window, band_).slope;
                 velocities_[c].push(velocity);
-                velocity_bands_[c].push(fixed_acceleration_band_ > 0.0
-                                            ? fixed_acceleration_band_
-                                            : band_ * method_.slope_error_gain(steps_.dt(),
-                                                                               v.intervals));
                 if (velocities_stored_ >= 2) {
                     const SeriesWindow velocity_window{velocities_[c].newest_first(), steps_.dt(),
                                                        steps_.inv_dt(), velocities_stored_ - 1};
-                    acceleration =
-                        method_
-                            .choose(velocity_window,
-                                    PerSampleBand{velocity_bands_[c].newest_first()})
-                            .slope;
+                    acceleration = method_.choose(velocity_window, velocity_band_).slope;
                 }
             }
             estimate.velocity_rad_s[c] = velocity;
@@ -156,14 +148,13 @@ private:
     std::string id_;
     Method method_;
     double band_;                     // rad
-    double fixed_acceleration_band_;  // rad/s; 0 = derived per velocity estimate
+    double velocity_band_;            // rad/s
     std::size_t window_max_;          // intervals
     std::size_t capacity_;            // samples kept: window_max + 1
     MirroredRing times_;              // s
     TimeSteps steps_;
     std::vector<MirroredRing> positions_;       // rad, per joint
     std::vector<MirroredRing> velocities_;      // rad/s, per joint
-    std::vector<MirroredRing> velocity_bands_;  // rad/s, per joint
     std::size_t stored_ = 0;             // samples in the history
     std::size_t velocities_stored_ = 0;  // velocity estimates in the history
     double previous_time_s_ = 0.0;

@@ -1,6 +1,5 @@
-// What a FOAW window finder returns, the band policies it is called with, and the one band
-// test of a line anchored at the newest sample, shared by the plain and the incremental
-// end-fit and by best-fit's anchored convention.
+// What a FOAW window finder returns, and the one band test of a line anchored at the newest
+// sample, shared by the plain and the incremental end-fit and by best-fit's anchored convention.
 //
 // Compile with -ffp-contract=off: the equality of the plain and incremental end-fit relies on
 // every residual being computed with separately rounded operations (see endfit_window.hpp).
@@ -19,18 +18,6 @@ struct WindowChoice {
     std::uint32_t exact_checks = 0; // incremental end-fit only: windows decided by the plain test
 };
 
-// The band d of every sample of the window (positions: the sensor's bound).
-struct ConstantBand {
-    double d;
-    double operator()(std::size_t) const { return d; }
-};
-
-// A band per sample, newest-first like the values (velocities: each one's own error bound).
-struct PerSampleBand {
-    const double* d;
-    double operator()(std::size_t j) const { return d[j]; }
-};
-
 // Residual of sample j from the line through (t_k, x_k) with the given slope:
 // x_{k-j} - (x_k - slope * (t_k - t_{k-j})). Both end-fit algorithms evaluate exactly this.
 inline double anchored_residual(double x_newest, double x_j, double slope, double dt_j) {
@@ -40,14 +27,12 @@ inline double anchored_residual(double x_newest, double x_j, double slope, doubl
 inline bool within_band(double residual, double band) { return std::fabs(residual) <= band; }
 
 // The plain band test of window `intervals` for a line anchored at the newest sample:
-// every sample j = 1 .. intervals-1 within its band.
-template <class Band>
-bool anchored_line_passes(const double* value, const double* dt, double slope,
-                          std::size_t intervals, const Band& band) {
+// every sample j = 1 .. intervals-1 within the band.
+inline bool anchored_line_passes(const double* value, const double* dt, double slope,
+                                 std::size_t intervals, double band) {
     const double x_newest = value[0];
     for (std::size_t j = 1; j < intervals; ++j)
-        if (!within_band(anchored_residual(x_newest, value[j], slope, dt[j]), band(j)))
-            return false;
+        if (!within_band(anchored_residual(x_newest, value[j], slope, dt[j]), band)) return false;
     return true;
 }
 

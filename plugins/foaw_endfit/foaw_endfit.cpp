@@ -17,13 +17,8 @@ using namespace estbench;
 struct EndFitMethod {
     bool plain = false;  // the O(n^2) reference instead of the incremental algorithm
 
-    template <class Band>
-    foaw::WindowChoice choose(const foaw::SeriesWindow& window, const Band& band) const {
+    foaw::WindowChoice choose(const foaw::SeriesWindow& window, double band) const {
         return plain ? foaw::endfit_plain(window, band) : foaw::endfit_incremental(window, band);
-    }
-    // Slope error bound of a two-point slope over W = dt[i] per unit of sample error: 2/W.
-    double slope_error_gain(const double* dt, std::size_t intervals) const {
-        return 2.0 / dt[intervals];
     }
 };
 

@@ -1,6 +1,7 @@
 // foaw_bestfit plugin, loaded through the host: exact slopes on ramps, least-squares slopes and
 // exact accelerations on parabolas, both band tests, irregular times and gaps, and the
-// velocity precision of the two band tests on the noisy sine of estimators.md.
+// velocity precision of the two band tests on the noisy sine of estimators.md (with the
+// acceleration precision beside the Kalman filter's).
 #include "estimators/plugin_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -110,22 +111,36 @@ TEST(FoawBestFitPlugin, ReproducesTheVelocityRmseOfBothBandTestsOnTheNoisySine) 
         for (double t : times) y.push_back(amplitude * std::sin(omega * t) + noise());
         s.position_rad.push_back(y);
     }
-    auto velocity_rmse = [&](const std::string& id, std::map<std::string, double> settings) {
+    struct Rmse { double velocity, acceleration; };
+    auto rmse = [&](const std::string& id, std::map<std::string, double> settings) {
         const Trace out = run_plugin(id, s, with_bound(d, std::move(settings)));
-        std::vector<double> errors;
+        std::vector<double> velocity_errors, acceleration_errors;
         for (std::size_t c = 0; c < s.joints(); ++c)
-            for (std::size_t k = 20; k < s.samples(); ++k)
-                errors.push_back(out.velocity[c][k] - amplitude * omega * std::cos(omega * times[k]));
-        return rms(errors);
+            for (std::size_t k = 20; k < s.samples(); ++k) {
+                const double phase = omega * times[k];
+                velocity_errors.push_back(out.velocity[c][k] - amplitude * omega * std::cos(phase));
+                acceleration_errors.push_back(out.acceleration[c][k] +
+                                              amplitude * omega * omega * std::sin(phase));
+            }
+        return Rmse{rms(velocity_errors), rms(acceleration_errors)};
     };
-    const double least_squares = velocity_rmse(kId, {});
-    const double anchored = velocity_rmse(kId, {{"band_test", 1}});
-    const double end_fit = velocity_rmse("foaw_endfit", {});
-    std::cout << "velocity RMSE (rad/s): best-fit least-squares line " << least_squares
-              << ", best-fit anchored at y_k " << anchored << ", end-fit " << end_fit << "\n";
-    EXPECT_NEAR(anchored, 0.80, 0.02);
-    EXPECT_NEAR(least_squares, 0.48, 0.02);
-    EXPECT_LT(least_squares, end_fit);
+    const Rmse least_squares = rmse(kId, {});
+    const Rmse anchored = rmse(kId, {{"band_test", 1}});
+    const Rmse end_fit = rmse("foaw_endfit", {});
+    const Rmse kalman = rmse("kalman", {});
+    auto print = [](const char* name, const Rmse& r) {
+        std::cout << name << ": velocity RMSE " << r.velocity << " rad/s, acceleration RMSE "
+                  << r.acceleration << " rad/s^2\n";
+    };
+    print("foaw_bestfit (least-squares line)", least_squares);
+    print("foaw_bestfit (anchored at y_k)   ", anchored);
+    print("foaw_endfit                      ", end_fit);
+    print("kalman (q = 0.01)                ", kalman);
+    EXPECT_NEAR(anchored.velocity, 0.80, 0.02);
+    EXPECT_NEAR(least_squares.velocity, 0.48, 0.02);
+    EXPECT_LT(least_squares.velocity, end_fit.velocity);
+    // The default acceleration band 2d/T keeps best-fit's acceleration near the Kalman filter's.
+    EXPECT_LT(least_squares.acceleration, 1.5 * kalman.acceleration);
 }
 
 TEST(FoawBestFitPlugin, RejectsMissingBandAndFractionalBandTest) {

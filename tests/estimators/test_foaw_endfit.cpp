@@ -162,8 +162,8 @@ TEST(FoawEndFitPlugin, RejectsMissingBandBadParametersAndBadSamples) {
 
 // A velocity step (a kink in position): with a tiny acceleration band the acceleration FOAW
 // keeps to the velocities after the step (slope 0); with a huge one every window passes and the
-// acceleration is (v_k - v_{k-16}) / (16 T). The default band, each velocity's own error
-// bound, is tiny here.
+// acceleration is (v_k - v_{k-16}) / (16 T). The default band, 2d/T with d = 1e-6 rad, is
+// tiny here.
 TEST(FoawEndFitPlugin, AccelerationBandParameter) {
     const std::size_t kink = 40;
     const double slope = 0.5;

@@ -57,7 +57,7 @@ TEST(FoawWindow, StepBreaksEveryMethodsWindowAtTheStep) {
     std::vector<double> sequence(40, 0.0);
     for (std::size_t k = 10; k < sequence.size(); ++k) sequence[k] = 1.0;
     const std::size_t cap = 16;
-    const ConstantBand band{0.1};
+    const double band = 0.1;
     for (std::size_t k = 10; k < sequence.size(); ++k) {
         const Window w = window_at(sequence, k);
         const std::uint32_t expected = k == 10 ? 1u : static_cast<std::uint32_t>(std::min<std::size_t>(k - 10, cap));
@@ -93,8 +93,8 @@ TEST(FoawWindow, EndFitWindowEndsWhereTheKinkLeavesTheBand) {
         const double slope = expected <= m ? h / kPeriod_s
                                            : md * h / (static_cast<double>(expected) * kPeriod_s);
         const Window w = window_at(sequence, kink + m);
-        for (const WindowChoice& c : {endfit_plain(w.view(cap), ConstantBand{d}),
-                                      endfit_incremental(w.view(cap), ConstantBand{d})}) {
+        for (const WindowChoice& c : {endfit_plain(w.view(cap), d),
+                                      endfit_incremental(w.view(cap), d)}) {
             EXPECT_EQ(c.intervals, expected) << "m = " << m;
             EXPECT_NEAR(c.slope, slope, 1e-12) << "m = " << m;
         }
@@ -111,7 +111,7 @@ TEST(FoawWindow, BestFitBandTestsDifferOnAnOutlierAtTheNewestSample) {
     std::vector<double> newest_first(20, 0.0);
     newest_first[0] = delta;
     const Window w(newest_first);
-    const ConstantBand band{0.026};
+    const double band = 0.026;
     const WindowChoice ls = bestfit_choose(w.view(16), BandTest::least_squares_line, band);
     EXPECT_EQ(ls.intervals, 5u);
     EXPECT_NEAR(ls.slope, delta / (7 * kPeriod_s), 1e-12);
@@ -134,8 +134,8 @@ TEST(FoawWindow, BandEdgeIsInclusiveAndDecidedExactly) {
     for (double middle : {on_edge, std::nextafter(on_edge, 2.0), std::nextafter(on_edge, 0.0)}) {
         const Window w({1.0, middle, 0.5}, dt);
         const std::uint32_t expected = middle <= on_edge ? 2u : 1u;
-        EXPECT_EQ(endfit_plain(w.view(2), ConstantBand{d}).intervals, expected);
-        const WindowChoice fast = endfit_incremental(w.view(2), ConstantBand{d});
+        EXPECT_EQ(endfit_plain(w.view(2), d).intervals, expected);
+        const WindowChoice fast = endfit_incremental(w.view(2), d);
         EXPECT_EQ(fast.intervals, expected);
         EXPECT_EQ(fast.exact_checks, 1u);
     }
@@ -147,7 +147,7 @@ TEST(FoawWindow, BestFitSlopeIsEquation17ForEqualSteps) {
     std::vector<double> newest_first(17);
     for (double& y : newest_first) y = static_cast<double>(rng() >> 11) * 0x1p-53;
     const Window w(newest_first);
-    const WindowChoice c = bestfit_choose(w.view(16), BandTest::least_squares_line, ConstantBand{10.0});
+    const WindowChoice c = bestfit_choose(w.view(16), BandTest::least_squares_line, 10.0);
     ASSERT_EQ(c.intervals, 16u);
     const double n = 16;
     double sum = 0.0, weighted = 0.0;
@@ -157,13 +157,6 @@ TEST(FoawWindow, BestFitSlopeIsEquation17ForEqualSteps) {
     }
     const double eq17 = 6.0 * (n * sum - 2.0 * weighted) / (kPeriod_s * n * (n + 1) * (n + 2));
     EXPECT_NEAR(c.slope, eq17, 1e-12 * std::fabs(eq17) + 1e-12);
-}
-
-TEST(FoawWindow, SlopeErrorGain) {
-    const std::vector<double> dt = Window::regular(17);
-    EXPECT_NEAR(bestfit_slope_error_gain(dt.data(), 1), 2.0 / kPeriod_s, 1e-9);
-    // Three samples at 0, -T, -2T: deviations T, 0, -T: 2T / 2T^2.
-    EXPECT_NEAR(bestfit_slope_error_gain(dt.data(), 2), 1.0 / kPeriod_s, 1e-9);
 }
 
 // Runs both end-fit algorithms at every sample of a sequence (values and times oldest-first)
@@ -181,8 +174,8 @@ std::uint64_t expect_identical(const std::vector<double>& times, const std::vect
             dt[j] = times[k] - times[k - j];
         }
         const Window w(newest_first, dt);
-        const WindowChoice plain = endfit_plain(w.view(cap), ConstantBand{d});
-        const WindowChoice fast = endfit_incremental(w.view(cap), ConstantBand{d});
+        const WindowChoice plain = endfit_plain(w.view(cap), d);
+        const WindowChoice fast = endfit_incremental(w.view(cap), d);
         EXPECT_EQ(plain.intervals, fast.intervals) << "k = " << k;
         EXPECT_EQ(plain.slope, fast.slope) << "k = " << k;
         if (plain.intervals != fast.intervals) return exact_checks;
