@@ -4,14 +4,11 @@ and byte-stable PNG files."""
 import math
 
 import matplotlib
+import matplotlib.pyplot as plt
+from matplotlib.font_manager import FontProperties
+from matplotlib.textpath import TextToPath
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.font_manager import FontProperties  # noqa: E402
-from matplotlib.textpath import TextToPath  # noqa: E402
-
-from .configurations import KNOWN_ESTIMATOR_ORDER, estimator_sort_key  # noqa: E402
+from .configurations import KNOWN_ESTIMATOR_ORDER, estimator_sort_key
 
 # The paper's estimators keep their colours in every run; others take the rest in id order.
 _PINNED_COLORS = {
