@@ -8,4 +8,7 @@ target_include_directories(estbench_plugin_host PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_plugin_host
   PUBLIC estbench_sdk
   PRIVATE Boost::headers Boost::filesystem ${CMAKE_DL_LIBS})
+# Relative to the install prefix (absolute if the user made CMAKE_INSTALL_LIBDIR absolute).
+target_compile_definitions(estbench_plugin_host PRIVATE
+  ESTBENCH_INSTALL_PLUGIN_DIR="${ESTBENCH_INSTALL_PLUGIN_DIR}")
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_plugin_host)

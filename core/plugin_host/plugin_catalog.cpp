@@ -78,7 +78,9 @@ std::vector<std::filesystem::path> plugin_search_path(
     }
     const std::filesystem::path exe_dir = boost::dll::program_location().parent_path().string();
     folders.push_back(exe_dir.parent_path() / "plugins");
-    folders.push_back(exe_dir.parent_path() / "lib" / "estbench" / "plugins");
+    // Installed: <prefix>/bin/estbench and <prefix>/<libdir>/estbench/plugins, where libdir is
+    // what GNUInstallDirs chose at configure time (e.g. lib, or lib/x86_64-linux-gnu for /usr).
+    folders.push_back(exe_dir.parent_path() / ESTBENCH_INSTALL_PLUGIN_DIR);
     return folders;
 }
 

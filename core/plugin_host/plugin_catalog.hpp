@@ -36,7 +36,7 @@ private:
 
 // The folders searched by default, in order: `extra` (from the command line), then the
 // folders in ESTBENCH_PLUGIN_PATH, then the plugin folder next to the executable
-// (<exe>/../plugins in a build tree, <exe>/../lib/estbench/plugins when installed).
+// (<exe>/../plugins in a build tree, <exe>/../<libdir>/estbench/plugins when installed).
 std::vector<std::filesystem::path> plugin_search_path(
     const std::vector<std::filesystem::path>& extra);
 

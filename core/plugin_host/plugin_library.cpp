@@ -3,6 +3,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include <cstddef>
+#include <exception>
 #include <regex>
 
 namespace estbench {
@@ -14,6 +15,20 @@ struct PluginLibrary::Handle {
 namespace {
 
 std::string text_or_empty(const char* s) { return s == nullptr ? std::string() : std::string(s); }
+
+// The dynamic loader's own words from Boost.DLL's exception text, "...load() failed (dlerror
+// system message: <file>: invalid ELF header): Bad file descriptor", without the file name
+// (the caller shows it) and without the misleading errno.
+std::string loader_reason(const std::string& what, const std::filesystem::path& file) {
+    const std::string marker = "dlerror system message: ";
+    const auto begin = what.find(marker);
+    const auto end = what.rfind(')');
+    if (begin == std::string::npos || end == std::string::npos || end < begin) return what;
+    std::string reason = what.substr(begin + marker.size(), end - begin - marker.size());
+    const std::string file_prefix = file.string() + ": ";
+    if (reason.compare(0, file_prefix.size(), file_prefix) == 0) reason.erase(0, file_prefix.size());
+    return reason;
+}
 
 // The descriptor fields that ABI 1.0 requires, as a reason string, or "" if all is well.
 std::string check_descriptor(const estbench_descriptor& d) {
@@ -69,10 +84,13 @@ PluginLibrary::~PluginLibrary() = default;
 std::variant<std::shared_ptr<const PluginLibrary>, RefusedPlugin> PluginLibrary::open(
     const std::filesystem::path& file) {
     auto handle = std::make_unique<Handle>();
-    boost::system::error_code error;
-    handle->library.load(boost::dll::fs::path(file.string()),
-                         boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, error);
-    if (error) return RefusedPlugin{file, "cannot be loaded as a shared library: " + error.message()};
+    try {
+        handle->library.load(boost::dll::fs::path(file.string()),
+                             boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    } catch (const std::exception& e) {
+        return RefusedPlugin{file, "cannot be loaded as a shared library: " +
+                                       loader_reason(e.what(), file)};
+    }
     if (!handle->library.has(ESTBENCH_ENTRY_POINT_NAME))
         return RefusedPlugin{file, std::string("not an estbench plugin: no exported symbol '") +
                                        ESTBENCH_ENTRY_POINT_NAME + "'"};

@@ -9,4 +9,7 @@ foreach(source IN LISTS test_plugin_sources)
   add_dependencies(estbench_test_plugins test_plugin_${name})
 endforeach()
 # A file with the right name that is not a shared library at all.
-file(WRITE ${ESTBENCH_TEST_PLUGIN_DIR}/not_a_library.so "this is text, not an ELF file\n")
+# Longer than an ELF header (64 bytes), so the loader reads it and finds no ELF magic.
+file(WRITE ${ESTBENCH_TEST_PLUGIN_DIR}/not_a_library.so
+     "This is a text file named like a plugin. It is not an ELF shared library, so dlopen\n"
+     "must refuse it and the host must list it as refused with the loader's reason.\n")

@@ -1,0 +1,140 @@
+#include "estimation/run_estimator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace estbench {
+
+namespace {
+
+void check_log(const EstimatorInstance& instance, const PositionLog& log) {
+    if (log.joint_count() != instance.joint_count())
+        throw std::invalid_argument("the log has " + std::to_string(log.joint_count()) +
+                                    " joints but the estimator was created for " +
+                                    std::to_string(instance.joint_count()));
+    if (log.position_rad.data.size() != log.sample_count() * log.joint_count())
+        throw std::invalid_argument("the log's position matrix does not match its time count");
+    if (!log.missed_samples.empty() && log.missed_samples.size() != log.sample_count())
+        throw std::invalid_argument("the log's missed_samples does not match its time count");
+    for (std::size_t k = 1; k < log.sample_count(); ++k)
+        if (!(log.time_s[k] > log.time_s[k - 1]))
+            throw std::invalid_argument("the log's times do not strictly increase at sample " +
+                                        std::to_string(k));
+}
+
+std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+}
+
+// The first value that breaks the host's promise to its callers: finite estimates,
+// finite non-negative variances.
+std::optional<RunFailure> find_invalid(const EstimateView& view, std::size_t sample, double time_s) {
+    struct Block {
+        const char* quantity;
+        std::span<const double> values;
+        bool is_variance;
+    };
+    const Block blocks[] = {{"position", view.position_rad, false},
+                            {"velocity", view.velocity_rad_s, false},
+                            {"acceleration", view.acceleration_rad_s2, false},
+                            {"position_variance", view.position_variance, true},
+                            {"velocity_variance", view.velocity_variance, true},
+                            {"acceleration_variance", view.acceleration_variance, true}};
+    for (const Block& block : blocks) {
+        for (std::size_t j = 0; j < block.values.size(); ++j) {
+            const double v = block.values[j];
+            if (std::isfinite(v) && !(block.is_variance && v < 0.0)) continue;
+            RunFailure failure;
+            failure.kind = RunFailureKind::invalid_output;
+            failure.sample_index = sample;
+            failure.time_s = time_s;
+            failure.joint = j;
+            failure.quantity = block.quantity;
+            failure.value = v;
+            failure.message = "invalid output at sample " + std::to_string(sample) + " (t = " +
+                              number_text(time_s) + " s): " + block.quantity + " of joint " +
+                              std::to_string(j + 1) + " is " + number_text(v) +
+                              (block.is_variance ? ", expected a finite value >= 0"
+                                                 : ", expected a finite value");
+            return failure;
+        }
+    }
+    return std::nullopt;
+}
+
+void append(JointMatrix& matrix, std::span<const double> values) {
+    matrix.data.insert(matrix.data.end(), values.begin(), values.end());
+}
+
+}  // namespace
+
+std::string_view run_failure_kind_name(RunFailureKind kind) {
+    return kind == RunFailureKind::invalid_output ? "invalid_output" : "plugin_error";
+}
+
+EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
+                            const RunOptions& options) {
+    check_log(instance, log);
+    const std::size_t n = log.joint_count();
+    const std::size_t samples = log.sample_count();
+    const bool variances = instance.info().reports_variance;
+
+    EstimationRun run;
+    KinematicSeries& out = run.estimates;
+    out.joint_names = log.joint_names;
+    for (JointMatrix* m : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2,
+                           &out.position_variance, &out.velocity_variance,
+                           &out.acceleration_variance})
+        m->joint_count = n;
+    out.time_s.reserve(samples);
+    for (JointMatrix* m : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2})
+        m->data.reserve(samples * n);
+    if (options.measure_update_time) run.update_time_ns.reserve(samples);
+
+    for (std::size_t k = 0; k < samples; ++k) {
+        const double t = log.time_s[k];
+        const std::uint32_t missed = log.missed_samples.empty() ? 0 : log.missed_samples[k];
+        EstimateView view;
+        try {
+            if (options.measure_update_time) {
+                // Only the plugin call is inside the timed region: no allocation, no I/O.
+                const auto start = std::chrono::steady_clock::now();
+                view = instance.update(t, log.position_rad.row(k), missed);
+                const auto stop = std::chrono::steady_clock::now();
+                run.update_time_ns.push_back(
+                    std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count());
+            } else {
+                view = instance.update(t, log.position_rad.row(k), missed);
+            }
+        } catch (const PluginError& e) {
+            RunFailure failure;
+            failure.kind = RunFailureKind::plugin_error;
+            failure.sample_index = k;
+            failure.time_s = t;
+            failure.message = e.what();
+            run.failure = std::move(failure);
+            return run;
+        }
+        if (auto invalid = find_invalid(view, k, t)) {
+            invalid->message = "plugin '" + instance.info().id + "': " + invalid->message;
+            run.failure = std::move(invalid);
+            return run;
+        }
+        out.time_s.push_back(t);
+        append(out.position_rad, view.position_rad);
+        append(out.velocity_rad_s, view.velocity_rad_s);
+        append(out.acceleration_rad_s2, view.acceleration_rad_s2);
+        if (variances) {
+            append(out.position_variance, view.position_variance);
+            append(out.velocity_variance, view.velocity_variance);
+            append(out.acceleration_variance, view.acceleration_variance);
+        }
+    }
+    return run;
+}
+
+}  // namespace estbench

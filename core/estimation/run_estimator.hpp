@@ -1,0 +1,58 @@
+// Feeds a whole position log through one estimator instance, sample by sample, and collects
+// its estimates. A plugin that fails or writes a non-finite value does not abort the caller:
+// the run stops there and says so in EstimationRun::failure, keeping the estimates before it.
+#pragma once
+
+#include "plugin_host/estimator_instance.hpp"
+#include "series/kinematic_series.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace estbench {
+
+enum class RunFailureKind {
+    plugin_error,    // the plugin's update returned an error (e.g. an exception it threw)
+    invalid_output,  // an estimate was NaN or infinite, or a variance was negative
+};
+
+struct RunFailure {
+    RunFailureKind kind = RunFailureKind::plugin_error;
+    std::size_t sample_index = 0;  // 0-based index into the log
+    double time_s = 0.0;
+    // invalid_output only: which joint and quantity ("position", "velocity", "acceleration",
+    // "position_variance", "velocity_variance", "acceleration_variance"), and the value.
+    std::optional<std::size_t> joint;
+    std::string quantity;
+    double value = 0.0;
+    std::string message;  // one complete sentence for a user or a results table
+};
+
+struct RunOptions {
+    // Time every update() call (steady_clock, ns) into EstimationRun::update_time_ns.
+    bool measure_update_time = false;
+};
+
+struct EstimationRun {
+    // One row per sample the estimator answered validly: all of them when failure is empty,
+    // the samples before the failing one otherwise. Variances only if the plugin reports them.
+    KinematicSeries estimates;
+    // CPU time of each timed update() call, in ns, when RunOptions::measure_update_time.
+    std::vector<std::int64_t> update_time_ns;
+    std::optional<RunFailure> failure;
+
+    bool ok() const { return !failure.has_value(); }
+};
+
+// Runs `instance` (fresh: created for this log) over every sample of `log`, in order, passing
+// each sample's missed_samples. Throws std::invalid_argument only for a caller error: the log's
+// joint count differs from the instance's, or its times do not strictly increase.
+EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
+                            const RunOptions& options = {});
+
+std::string_view run_failure_kind_name(RunFailureKind kind);  // "plugin_error", "invalid_output"
+
+}  // namespace estbench

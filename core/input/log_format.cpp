@@ -1,0 +1,33 @@
+#include "input/log_format.hpp"
+
+namespace estbench {
+
+std::string_view log_format_name(LogFormat format) {
+    switch (format) {
+        case LogFormat::automatic: return "auto";
+        case LogFormat::plain: return "plain";
+        case LogFormat::rostopic: return "rostopic";
+    }
+    return "unknown";
+}
+
+std::optional<LogFormat> parse_log_format(std::string_view name) {
+    for (LogFormat f : {LogFormat::automatic, LogFormat::plain, LogFormat::rostopic})
+        if (log_format_name(f) == name) return f;
+    return std::nullopt;
+}
+
+std::optional<LogFormat> detect_log_format(const std::vector<std::string>& header) {
+    if (header.empty()) return std::nullopt;
+    if (header.front() == "t") return LogFormat::plain;
+    if (header.front() == "%time") return LogFormat::rostopic;
+    return std::nullopt;
+}
+
+std::string expected_headers_text() {
+    return "expected a plain log header 't,q1,...,qN' (seconds, radians) or a "
+           "`rostopic echo -p /joint_states` header '%time,field.header.seq,field.header.stamp,"
+           "...,field.position0,...' (nanoseconds, radians)";
+}
+
+}  // namespace estbench

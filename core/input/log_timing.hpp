@@ -1,0 +1,14 @@
+// Timing facts about a log that the host tells an estimator, e.g. its nominal sample period.
+#pragma once
+
+#include "series/kinematic_series.hpp"
+
+#include <optional>
+
+namespace estbench {
+
+// The median of the time steps t[k] - t[k-1] (s): the nominal period of a log whose steps
+// jitter or have gaps, as long as fewer than half the steps are gaps. nullopt below 2 samples.
+std::optional<double> median_time_step_s(const PositionLog& log);
+
+}  // namespace estbench

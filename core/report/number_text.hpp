@@ -1,0 +1,13 @@
+// Numbers as text for output files: the shortest decimal that reads back as the same double
+// (std::to_chars), so files round-trip exactly and the same value always gives the same bytes.
+#pragma once
+
+#include <string>
+
+namespace estbench {
+
+// Appends e.g. "0.1", "-2.5e-07", "3" to `out`. NaN and infinities appear as "nan", "inf", "-inf".
+void append_number(std::string& out, double value);
+std::string number_text(double value);
+
+}  // namespace estbench

@@ -1,0 +1,37 @@
+// median_time_step_s: the nominal period of regular, jittered and gappy logs.
+#include "input/log_timing.hpp"
+
+#include <gtest/gtest.h>
+
+namespace estbench {
+namespace {
+
+PositionLog log_at(std::vector<double> times) {
+    PositionLog log;
+    log.position_rad.joint_count = 1;
+    log.position_rad.data.assign(times.size(), 0.0);
+    log.missed_samples.assign(times.size(), 0);
+    log.time_s = std::move(times);
+    return log;
+}
+
+TEST(MedianTimeStep, IsTheStepOfARegularLog) {
+    EXPECT_EQ(median_time_step_s(log_at({0, 0.25, 0.5, 0.75})), 0.25);
+}
+
+TEST(MedianTimeStep, IgnoresAMinorityOfGaps) {
+    EXPECT_EQ(median_time_step_s(log_at({0, 0.25, 0.5, 1.5, 1.75, 2.0})), 0.25);
+}
+
+TEST(MedianTimeStep, AveragesTheTwoMiddleStepsOfAnEvenCount) {
+    EXPECT_EQ(median_time_step_s(log_at({0, 1, 3, 6, 10})), 2.5);  // steps 1 2 3 4
+}
+
+TEST(MedianTimeStep, IsUnknownBelowTwoSamples) {
+    EXPECT_FALSE(median_time_step_s(log_at({})));
+    EXPECT_FALSE(median_time_step_s(log_at({1.0})));
+    EXPECT_EQ(median_time_step_s(log_at({1.0, 1.5})), 0.5);
+}
+
+}  // namespace
+}  // namespace estbench
