@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace estbench::test {
 namespace {
@@ -73,6 +74,31 @@ TEST(KalmanPlugin, SteadyStateGainAndSigmaMatchTheReference) {
     EXPECT_NEAR(jerk.position[0][n - 1], 0.24215, 5e-6);
     EXPECT_NEAR(jerk.velocity[0][n - 1], 1.67591, 5e-6);
     EXPECT_NEAR(jerk.acceleration[0][n - 1], 5.79933, 5e-6);
+}
+
+// The declared warm-up (50 samples) covers the start-up transient of P at the paper's 50 Hz:
+// every reported sigma is within 1 % of its steady value from then on. At higher rates the
+// per-step filter settles over more samples; the test prints how many.
+TEST(KalmanPlugin, WarmupCoversTheStartupTransientAt50Hz) {
+    for (double rate_hz : {50.0, 1000.0, 10000.0}) {
+        const std::size_t n = 20000;
+        const Signal s =
+            sample_signal(regular_times(n, 1.0 / rate_hz, 0.0), [](double) { return 0.0; });
+        const Trace out = run_plugin(kId, s, paper_sensor());
+        const std::vector<std::vector<double>>* variances[] = {
+            &out.position_variance, &out.velocity_variance, &out.acceleration_variance};
+        std::size_t settled = 0;  // first sample from which all sigmas stay within 1 %
+        for (std::size_t k = 0; k < n; ++k)
+            for (const auto* v : variances)
+                if (std::fabs(std::sqrt((*v)[0][k] / (*v)[0][n - 1]) - 1.0) > 0.01) {
+                    settled = k + 1;
+                }
+        std::cout << rate_hz << " Hz: sigmas within 1 % of steady state from sample " << settled
+                  << "\n";
+        if (rate_hz == 50.0) {
+            EXPECT_LE(settled, built_plugin(kId)->info().warmup_samples);
+        }
+    }
 }
 
 // A parabola is a trajectory of the triple integrator with zero process noise: once the
