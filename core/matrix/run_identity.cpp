@@ -1,0 +1,60 @@
+#include "matrix/run_identity.hpp"
+
+#include "hashing/sha256.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace estbench {
+
+namespace {
+
+// Shortest text that reads back as the same double ("0.01", "1e-05", "10000").
+std::string exact_number_text(double value) {
+    if (std::isnan(value)) return "nan";
+    char buffer[64];
+    auto [ptr, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return error == std::errc() ? std::string(buffer, ptr) : std::string("?");
+}
+
+}  // namespace
+
+std::string sensor_identity_text(const SensorModel& sensor) {
+    std::string text = "name=" + sensor.name;
+    const char* noise = sensor.noise == NoiseKind::uniform    ? "uniform"
+                        : sensor.noise == NoiseKind::gaussian ? "gaussian"
+                                                              : "none";
+    text += ";noise=" + std::string(noise);
+    text += ";noise_bound_rad=" + exact_number_text(sensor.noise_bound_rad);
+    text += ";noise_sigma_rad=" + exact_number_text(sensor.noise_sigma_rad);
+    text += ";quantization_step_rad=";
+    for (std::size_t j = 0; j < sensor.quantization_step_rad.size(); ++j)
+        text += (j ? "," : "") + exact_number_text(sensor.quantization_step_rad[j]);
+    text += ";drop_probability=" + exact_number_text(sensor.drop_probability);
+    text += ";drop_burst_mean_samples=" + exact_number_text(sensor.drop_burst_mean_samples);
+    text += ";timestamp_jitter_s=" + exact_number_text(sensor.timestamp_jitter_s);
+    text += std::string(";interpolate_truth=") + (sensor.interpolate_truth ? "true" : "false");
+    return text;
+}
+
+std::string run_id(const RunIdentity& identity) {
+    std::string fields;
+    auto add = [&fields](const std::string& name, const std::string& value) {
+        fields += name + "=" + value + "\n";
+    };
+    add("estimator", identity.estimator);
+    add("plugin_version", identity.plugin_version);
+    add("params", identity.params);
+    add("scenario", identity.scenario);
+    add("scenario_hash", identity.scenario_hash);
+    add("truth_rate_hz", exact_number_text(identity.truth_rate_hz));
+    add("rate_hz", exact_number_text(identity.rate_hz));
+    add("sensor", identity.sensor);
+    add("seed", std::to_string(identity.seed));
+    add("warmup_s", exact_number_text(identity.scoring.warmup_s));
+    add("delay_search_min_s", exact_number_text(identity.scoring.delay_search_min_s));
+    add("delay_search_max_s", exact_number_text(identity.scoring.delay_search_max_s));
+    return sha256_hex(fields).substr(0, 16);
+}
+
+}  // namespace estbench

@@ -1,0 +1,4 @@
+estbench_add_test(test_matrix_file SOURCES test_matrix_file.cpp LIBRARIES estbench_matrix)
+estbench_add_test(test_matrix_expansion SOURCES test_matrix_expansion.cpp LIBRARIES estbench_matrix)
+estbench_add_test(test_shard SOURCES test_shard.cpp LIBRARIES estbench_matrix)
+estbench_add_test(test_run_identity SOURCES test_run_identity.cpp LIBRARIES estbench_matrix)
