@@ -23,6 +23,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -53,7 +54,7 @@ PositionTable noisy_sine(double rate_hz) {
         for (std::size_t c = 0; c < kJoints; ++c) {
             const double u = static_cast<double>(rng() >> 11) * 0x1p-53;
             table.rows.push_back((0.5 + 0.1 * static_cast<double>(c)) *
-                                     std::sin(M_PI * t + static_cast<double>(c)) +
+                                     std::sin(std::numbers::pi * t + static_cast<double>(c)) +
                                  kNoiseBound_rad * (2.0 * u - 1.0));
         }
     }
@@ -82,7 +83,7 @@ PositionTable quantized_sine(double rate_hz, double step_rad) {
         for (std::size_t c = 0; c < kJoints; ++c)
             table.rows.push_back(step_rad *
                                  std::round((0.5 + 0.1 * static_cast<double>(c)) *
-                                            std::sin(M_PI * t + static_cast<double>(c)) / step_rad));
+                                            std::sin(std::numbers::pi * t + static_cast<double>(c)) / step_rad));
     }
     return table;
 }

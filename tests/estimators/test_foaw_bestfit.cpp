@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <numbers>
 
 namespace estbench::test {
 namespace {
@@ -101,7 +102,7 @@ TEST(FoawBestFitPlugin, BandTestsDifferOnAnOutlierAtTheNewestSample) {
 // 0.813 and 0.483 over 60 s). At 1 rad they are 0.82 and 0.56: the least-squares figure grows
 // with the amplitude, the anchored one hardly moves.
 TEST(FoawBestFitPlugin, ReproducesTheVelocityRmseOfBothBandTestsOnTheNoisySine) {
-    const double amplitude = 0.65, omega = 2 * M_PI * 0.5, d = 0.026;
+    const double amplitude = 0.65, omega = 2 * std::numbers::pi * 0.5, d = 0.026;
     const std::vector<double> times = regular_times(1000, 0.02, 0.3);
     Signal s;
     s.time_s = times;
