@@ -29,7 +29,7 @@ private:
 };
 
 struct ControllerSettings {
-    double natural_frequency_rad_s = 40.0;
+    double natural_frequency_rad_s = 60.0;
     double friction_compensation = 0.0;  // fraction of the friction model fed forward
 };
 

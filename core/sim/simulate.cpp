@@ -62,6 +62,9 @@ std::unique_ptr<Plant> build_plant(const RobotDescription& robot, const std::opt
     }
     plant->integrator->setAccuracy(options.accuracy);
     plant->integrator->setReturnEveryInternalStep(true);
+    // Steps end exactly where stepTo() is asked to stop; without this CPodes steps past a
+    // report time and returns an interpolated copy of the State.
+    plant->integrator->setAllowInterpolation(false);
     return plant;
 }
 

@@ -29,10 +29,11 @@ struct PayloadEvent {
     bool attach = true;
 };
 
-// Simbody's error-controlled integrators. CPodes BDF (Newton iteration) is the default: the
-// smoothed Coulomb friction is stiff near zero speed, which makes explicit Runge-Kutta take
-// many small steps whenever a joint rests.
-enum class IntegratorKind { cpodes_bdf, runge_kutta_merson };
+// Simbody's error-controlled integrators. Runge-Kutta-Merson (explicit, 4th order) is the
+// default: its error control behaves (errors shrink with the accuracy setting). CPodes BDF
+// (Newton iteration) takes far fewer steps where the smoothed Coulomb friction is stiff, but
+// here its errors did not shrink below ~1e-5 rad when the accuracy was tightened past 1e-8.
+enum class IntegratorKind { runge_kutta_merson, cpodes_bdf };
 
 struct SimulationOptions {
     double report_rate_hz = 10000.0;  // truth reported at k / report_rate_hz exactly, k = 0, 1, ...
@@ -45,10 +46,10 @@ struct SimulationOptions {
     std::vector<double> initial_qd_rad_s;  // empty: the reference at t = 0 (zeros if no control)
     std::optional<PayloadSpec> payload;
     std::vector<PayloadEvent> payload_events;  // sorted by time
-    IntegratorKind integrator = IntegratorKind::cpodes_bdf;
+    IntegratorKind integrator = IntegratorKind::runge_kutta_merson;
     // Computed-torque controller: desired acceleration qdd_ref + Kp e + Kd edot with
     // Kp = wn^2, Kd = 2 wn (critically damped error dynamics if the model were exact).
-    double controller_natural_frequency_rad_s = 40.0;
+    double controller_natural_frequency_rad_s = 60.0;
     // The controller feeds forward this fraction of the side file's friction, evaluated at the
     // reference velocity (the real friction acts at the actual velocity): 0 = none, 1 = all.
     // Only used when `friction` is on.

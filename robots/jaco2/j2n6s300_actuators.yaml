@@ -27,17 +27,17 @@ joints:
     peak_torque_nm: 6.8
     viscous_friction_nm_s_per_rad: 0.03
     coulomb_friction_nm: 0.3
-    coulomb_smoothing_rad_s: 0.05
+    coulomb_smoothing_rad_s: 0.1
     encoder_counts_per_turn: 2534400
   j2n6s300_joint_5:   # KA-58
     peak_torque_nm: 6.8
     viscous_friction_nm_s_per_rad: 0.03
     coulomb_friction_nm: 0.3
-    coulomb_smoothing_rad_s: 0.05
+    coulomb_smoothing_rad_s: 0.1
     encoder_counts_per_turn: 2534400
   j2n6s300_joint_6:   # KA-58
     peak_torque_nm: 6.8
     viscous_friction_nm_s_per_rad: 0.03
     coulomb_friction_nm: 0.3
-    coulomb_smoothing_rad_s: 0.05
+    coulomb_smoothing_rad_s: 0.1
     encoder_counts_per_turn: 2534400

@@ -1,0 +1,10 @@
+# The robot description and the Simbody ground-truth simulation.
+estbench_add_test(test_robot_description SOURCES test_robot_description.cpp LIBRARIES estbench_robot)
+estbench_add_test(test_forward_kinematics SOURCES test_forward_kinematics.cpp LIBRARIES estbench_sim Eigen3::Eigen)
+estbench_add_test(test_inverse_kinematics SOURCES test_inverse_kinematics.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_gravity_torques SOURCES test_gravity_torques.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_truth_acceleration SOURCES test_truth_acceleration.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_energy_conservation SOURCES test_energy_conservation.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_tracking SOURCES test_tracking.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_grasp SOURCES test_grasp.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_simulation_options SOURCES test_simulation_options.cpp LIBRARIES estbench_sim)
