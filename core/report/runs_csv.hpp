@@ -1,0 +1,23 @@
+// runs.csv: one row per estimator configuration x scenario x rate x sensor x seed x joint.
+// The header is fixed (notes/run-folder-schema.md; a golden test checks it). A run's own
+// result file (runs/<id>.csv) has the same header, so runs.csv is their concatenation.
+#pragma once
+
+#include "results/run_row.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace estbench {
+
+// The header line, without the newline.
+std::string runs_csv_header();
+
+// Header and rows, each line ending in '\n'.
+std::string runs_csv_text(const std::vector<RunRow>& rows);
+
+// Writes runs_csv_text(rows) atomically. Throws ReportWriteError.
+void write_runs_csv(const std::filesystem::path& file, const std::vector<RunRow>& rows);
+
+}  // namespace estbench
