@@ -1,5 +1,6 @@
 #include "plugin_host/estimator_instance.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -8,6 +9,13 @@ namespace estbench {
 namespace {
 constexpr std::size_t kErrorCapacity = 1024;
 constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+// The shortest text that reads back as the same time: "0.25", not "0.250000".
+std::string time_text(double time_s) {
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, time_s);
+    return std::string(text, result.ptr);
+}
 }  // namespace
 
 EstimatorInstance::EstimatorInstance(std::shared_ptr<const PluginLibrary> library,
@@ -50,7 +58,7 @@ EstimateView EstimatorInstance::update(double time_s, std::span<const double> po
     error_[0] = '\0';
     if (library_->descriptor().update(handle_, &sample, &out, error_.data(), error_.size()) !=
         ESTBENCH_STATUS_OK)
-        throw PluginError("plugin '" + info().id + "' failed at t = " + std::to_string(time_s) +
+        throw PluginError("plugin '" + info().id + "' failed at t = " + time_text(time_s) +
                           " s: " + std::string(error_.data()));
     auto block = [&](std::size_t i) { return std::span<const double>(base + i * n, n); };
     EstimateView view{block(0), block(1), block(2), {}, {}, {}};

@@ -2,24 +2,16 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace estbench {
 
 namespace {
 
+// Shortest text that round-trips (std::to_chars), so that "0.01" stays "0.01" and 10 is "10".
 std::string format_number(double value) {
-    std::ostringstream out;
-    out.precision(17);
-    out << value;
-    // Shortest text that round-trips, so that "0.01" stays "0.01".
-    for (int digits = 1; digits <= 17; ++digits) {
-        std::ostringstream shorter;
-        shorter.precision(digits);
-        shorter << value;
-        if (std::stod(shorter.str()) == value) return shorter.str();
-    }
-    return out.str();
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, value);
+    return std::string(text, result.ptr);
 }
 
 std::string known_names(const PluginInfo& plugin) {
