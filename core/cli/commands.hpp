@@ -21,6 +21,8 @@ void add_plugin_folder_option(CLI::App& command, PluginFolderOption& option);
 using CommandAction = std::function<int()>;
 
 void register_plugins_command(CLI::App& app, CommandAction& action);
+void register_simulate_command(CLI::App& app, CommandAction& action);
+void register_measure_command(CLI::App& app, CommandAction& action);
 void register_apply_command(CLI::App& app, CommandAction& action);
 
 }  // namespace estbench::cli
