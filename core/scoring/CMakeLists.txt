@@ -2,6 +2,7 @@
 # summarizing its CPU cost. Definitions: docs/metrics.md.
 add_library(estbench_scoring STATIC
   score_estimates.cpp
+  scoring_truth.cpp
   shifted_error.cpp
   delay_search.cpp
   cpu_cost.cpp)

@@ -10,119 +10,194 @@ namespace estbench {
 
 namespace {
 
-const JointMatrix& knot_values(const TruthInterpolator& truth, int derivative_order) {
-    switch (derivative_order) {
-    case 0: return truth.truth().position_rad;
-    case 1: return truth.truth().velocity_rad_s;
-    case 2: return truth.truth().acceleration_rad_s2;
-    default:
-        throw ScoringError("no truth quantity of derivative order " +
-                           std::to_string(derivative_order));
-    }
+constexpr double not_found = std::numeric_limits<double>::quiet_NaN();
+
+void check_order(int derivative_order) {
+    if (derivative_order != 1 && derivative_order != 2)
+        throw ScoringError("no delay search for derivative order " +
+                           std::to_string(derivative_order) + " (expected 1 or 2)");
 }
 
 struct CoarseGrid {
-    double start_s = 0.0;
+    std::vector<double> taus;
     double step_s = 0.0;
-    std::size_t steps = 0;  // points: steps + 1
-    double at(std::size_t i) const { return start_s + static_cast<double>(i) * step_s; }
 };
 
 CoarseGrid make_grid(const EstimateInstants& instants, const DelaySearchOptions& options) {
     const double range_s = options.max_s - options.min_s;
-    CoarseGrid grid{options.min_s, 0.0, 0};
-    if (range_s <= 0.0) return grid;
     double step_s = range_s / static_cast<double>(std::max<std::size_t>(options.coarse_steps, 1));
     if (instants.count >= 2) {
-        const double period_s = (instants.time_s[instants.count - 1] - instants.time_s[0]) /
+        const double period_s = (instants.at(instants.count - 1) - instants.at(0)) /
                                 static_cast<double>(instants.count - 1);
         step_s = std::max(step_s, 0.5 * period_s);
     }
-    grid.steps = static_cast<std::size_t>(std::ceil(range_s / step_s - 1e-9));
-    grid.steps = std::max<std::size_t>(grid.steps, 1);
-    grid.step_s = range_s / static_cast<double>(grid.steps);
+    const auto steps = std::max<std::size_t>(
+        static_cast<std::size_t>(std::ceil(range_s / step_s - 1e-9)), 1);
+    CoarseGrid grid;
+    grid.step_s = range_s / static_cast<double>(steps);
+    for (std::size_t g = 0; g < steps; ++g)
+        grid.taus.push_back(options.min_s + static_cast<double>(g) * grid.step_s);
+    grid.taus.push_back(options.max_s);
     return grid;
 }
 
-// Coarse minimum of each series: the grid point with the least mean squared error on an evenly
-// spaced subset of the estimates, truth linearly interpolated between its reports.
-std::vector<double> coarse_minima(const TruthInterpolator& truth, const EstimateInstants& instants,
-                                  const std::vector<DelaySeries>& series, const CoarseGrid& grid,
-                                  const DelaySearchOptions& options) {
-    const std::size_t subset = std::min(instants.count, std::max<std::size_t>(options.coarse_samples, 1));
-    std::vector<std::size_t> picked(subset);
-    for (std::size_t i = 0; i < subset; ++i)
-        picked[i] = static_cast<std::size_t>((static_cast<unsigned long long>(i) * instants.count) /
-                                             subset);
-    std::vector<const JointMatrix*> knots;
-    for (const auto& s : series) knots.push_back(&knot_values(truth, s.derivative_order));
-    const std::size_t joints = truth.joint_count();
+// Every stride-th instant and estimate.
+EstimateInstants thinned(const EstimateInstants& instants, std::size_t stride) {
+    EstimateInstants subset = instants;
+    subset.count = (instants.count + stride - 1) / stride;
+    subset.stride = instants.stride * stride;
+    return subset;
+}
 
-    std::vector<double> best_tau(series.size(), grid.at(0));
-    std::vector<double> best_error(series.size(), std::numeric_limits<double>::infinity());
-    std::vector<double> sums(series.size());
-    for (std::size_t g = 0; g <= grid.steps; ++g) {
-        const double tau_s = g == grid.steps ? options.max_s : grid.at(g);
-        std::fill(sums.begin(), sums.end(), 0.0);
-        for (std::size_t k : picked) {
-            const TruthLocation location = truth.locate(instants.time_s[k] - tau_s);
-            const std::size_t a = location.interval * joints;
-            for (std::size_t n = 0; n < series.size(); ++n) {
-                const double* x = knots[n]->data.data() + a + series[n].joint;
-                const double value = x[0] + location.s * (x[joints] - x[0]);
-                const double error = series[n].estimates.at(k) - value;
-                sums[n] += error * error;
-            }
+// The grid point with the least mean squared error of each series, truth linearly
+// interpolated between its reports. Estimates outer, shifts inner: the truth rows one estimate
+// needs (its time minus the whole range) stay in cache for the next.
+std::vector<double> coarse_minima(const ScoringTruth& truth, const EstimateInstants& subset,
+                                  const std::vector<DelaySeries>& series, std::size_t stride,
+                                  const CoarseGrid& grid) {
+    const std::size_t count = series.size();
+    const std::size_t points = grid.taus.size();
+    const TruthInterpolator& dense = truth.interpolator();
+    std::vector<double> sums(points * count, 0.0);  // [shift][series]
+    std::vector<double> estimates(count);
+    const auto accumulate = [&](std::size_t g, const TruthLocation& location) {
+        double* out = sums.data() + g * count;
+        for (std::size_t n = 0; n < count; ++n) {
+            const int r = series[n].derivative_order;
+            const double x0 = truth.knot(series[n].joint, location.interval, r);
+            const double x1 = truth.knot(series[n].joint, location.interval + 1, r);
+            const double error = estimates[n] - (x0 + location.s * (x1 - x0));
+            out[n] += error * error;
         }
-        for (std::size_t n = 0; n < series.size(); ++n)
-            if (sums[n] < best_error[n]) {
-                best_error[n] = sums[n];
-                best_tau[n] = tau_s;
+    };
+    const bool uniform = dense.uniform();
+    const double inverse_h = 1.0 / dense.report_step_s();
+    const double last_interval = static_cast<double>(dense.report_count() - 2);
+    for (std::size_t k = 0; k < subset.count; ++k) {
+        for (std::size_t n = 0; n < count; ++n) estimates[n] = series[n].estimates.at(k * stride);
+        const double t = subset.at(k);
+        for (std::size_t g = 0; g < points; ++g) {
+            if (!uniform) {
+                accumulate(g, dense.locate(t - grid.taus[g]));
+                continue;
+            }
+            // Uniform reports: the location is arithmetic (a coarse pass needs no exact ends).
+            const double u = (t - grid.taus[g] - dense.start_s()) * inverse_h;
+            const double i = std::clamp(std::floor(u), 0.0, last_interval);
+            accumulate(g, {static_cast<std::size_t>(i), std::clamp(u - i, 0.0, 1.0)});
+        }
+    }
+    std::vector<double> best_tau(count, not_found);
+    for (std::size_t n = 0; n < count; ++n) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t g = 0; g < points; ++g)
+            if (sums[g * count + n] < best) {
+                best = sums[g * count + n];
+                best_tau[n] = grid.taus[g];
             }
     }
-    for (std::size_t n = 0; n < series.size(); ++n)
-        if (!std::isfinite(best_error[n])) best_tau[n] = std::numeric_limits<double>::quiet_NaN();
     return best_tau;
 }
 
-DelayEstimate refine(const TruthInterpolator& truth, const EstimateInstants& instants,
-                     const DelaySeries& series, double coarse_tau_s, double bracket_s,
-                     const DelaySearchOptions& options) {
-    DelayEstimate result;
-    double lo = std::max(options.min_s, coarse_tau_s - bracket_s);
-    double hi = std::min(options.max_s, coarse_tau_s + bracket_s);
-    double tau = coarse_tau_s;
-    const auto evaluate = [&](double t) {
-        ++result.refine_passes;
-        return shifted_error(truth, instants, series.estimates, series.joint,
-                             series.derivative_order, t, true);
-    };
-    ShiftedError at = evaluate(tau);
-    double best_tau = tau, best_error = at.mean_squared;
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-        if (at.slope > 0.0) hi = tau;
-        else if (at.slope < 0.0) lo = tau;
-        else break;  // f' = 0: a minimum (or NaN: nothing to refine)
-        double next = at.curvature > 0.0 ? tau - at.slope / at.curvature
-                                         : std::numeric_limits<double>::quiet_NaN();
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (std::abs(next - tau) <= options.tolerance_s) break;
-        tau = next;
-        at = evaluate(tau);
-        if (at.mean_squared < best_error) {
-            best_error = at.mean_squared;
-            best_tau = tau;
+// The root of f' for every series at once, one sweep per iteration for all series still
+// moving. Each series keeps a bracket, [start - bracket_s, start + bracket_s] within the search
+// range at first, narrowed by the sign of f' at each evaluated shift. Until f' has been seen
+// with both signs the step is Gauss-Newton (-f'/f''); then it is regula falsi on the bracket's
+// ends with the Illinois modification (an end kept twice has its f' halved), which converges
+// superlinearly on a smooth f' and still closes in on a kink; a step leaving the bracket is
+// replaced by bisection.
+struct Refined {
+    std::vector<double> tau_s;
+    std::vector<double> mean_squared;
+    int sweeps = 0;
+};
+
+struct RootBracket {
+    double lo = 0.0, hi = 0.0;
+    double slope_lo = not_found, slope_hi = not_found;  // f' at the ends, once evaluated
+    int last_side = 0;                                   // -1: lo moved last, +1: hi moved last
+
+    // Takes in f' at tau; returns the next shift to evaluate.
+    double next(double tau, const ShiftedError& at) {
+        if (at.slope > 0.0) {
+            hi = tau;
+            slope_hi = at.slope;
+            if (last_side == 1 && std::isfinite(slope_lo)) slope_lo *= 0.5;
+            last_side = 1;
+        } else {
+            lo = tau;
+            slope_lo = at.slope;
+            if (last_side == -1 && std::isfinite(slope_hi)) slope_hi *= 0.5;
+            last_side = -1;
         }
-        if (hi - lo <= options.tolerance_s) break;
+        double step_to = not_found;
+        if (std::isfinite(slope_lo) && std::isfinite(slope_hi) && slope_hi > slope_lo)
+            step_to = lo - slope_lo * (hi - lo) / (slope_hi - slope_lo);
+        else if (at.curvature > 0.0)
+            step_to = tau - at.slope / at.curvature;
+        if (!(step_to > lo && step_to < hi)) step_to = 0.5 * (lo + hi);
+        return step_to;
     }
-    result.delay_s = best_tau;
-    result.jitter = std::sqrt(best_error);
+};
+
+Refined refine_together(const ScoringTruth& truth, const EstimateInstants& instants,
+                        const std::vector<DelaySeries>& series, std::size_t stride,
+                        const std::vector<double>& start_s, double bracket_s,
+                        const DelaySearchOptions& options) {
+    const std::size_t count = series.size();
+    Refined result{std::vector<double>(count, not_found), std::vector<double>(count, not_found), 0};
+    std::vector<double> tau(start_s);
+    std::vector<RootBracket> brackets(count);
+    std::vector<ShiftedError> at(count);
+    std::vector<std::size_t> moving;
+    for (std::size_t n = 0; n < count; ++n) {
+        if (!std::isfinite(start_s[n])) continue;
+        brackets[n].lo = std::max(options.min_s, start_s[n] - bracket_s);
+        brackets[n].hi = std::min(options.max_s, start_s[n] + bracket_s);
+        moving.push_back(n);
+    }
+    std::vector<ShiftedSeries> batch;
+    std::vector<ShiftedError> evaluated;
+    const auto evaluate_moving = [&] {
+        batch.clear();
+        for (std::size_t n : moving) {
+            EstimateValues values = series[n].estimates;
+            values.stride *= stride;
+            batch.push_back({values, series[n].joint, series[n].derivative_order, tau[n]});
+        }
+        evaluated.resize(batch.size());
+        shifted_errors(truth, instants, batch, true, evaluated);
+        ++result.sweeps;
+        for (std::size_t i = 0; i < moving.size(); ++i) {
+            const std::size_t n = moving[i];
+            at[n] = evaluated[i];
+            if (std::isnan(result.mean_squared[n]) ||
+                at[n].mean_squared < result.mean_squared[n]) {
+                result.mean_squared[n] = at[n].mean_squared;
+                result.tau_s[n] = tau[n];
+            }
+        }
+    };
+    evaluate_moving();
+    for (int iteration = 0; iteration < options.max_iterations && !moving.empty(); ++iteration) {
+        std::vector<std::size_t> still;
+        for (std::size_t n : moving) {
+            if (!(at[n].slope != 0.0) || std::isnan(at[n].slope)) continue;  // a minimum, or NaN
+            const double next = brackets[n].next(tau[n], at[n]);
+            if (std::abs(next - tau[n]) <= options.tolerance_s) continue;
+            if (brackets[n].hi - brackets[n].lo <= options.tolerance_s) continue;
+            tau[n] = next;
+            still.push_back(n);
+        }
+        moving.swap(still);
+        if (!moving.empty()) evaluate_moving();
+    }
     return result;
 }
 
 }  // namespace
 
-std::vector<DelayEstimate> find_delays(const TruthInterpolator& truth,
+std::vector<DelayEstimate> find_delays(const ScoringTruth& truth,
                                        const EstimateInstants& instants,
                                        const std::vector<DelaySeries>& series,
                                        const DelaySearchOptions& options) {
@@ -131,22 +206,38 @@ std::vector<DelayEstimate> find_delays(const TruthInterpolator& truth,
         throw ScoringError("delay search range [" + std::to_string(options.min_s) + ", " +
                            std::to_string(options.max_s) +
                            "] s: expected finite bounds with min <= max");
+    for (const auto& s : series) check_order(s.derivative_order);
     std::vector<DelayEstimate> results(series.size());
     if (instants.count == 0 || series.empty()) return results;
-    const CoarseGrid grid = make_grid(instants, options);
-    if (grid.steps == 0) {  // an empty range: the delay is its one value
-        for (std::size_t n = 0; n < series.size(); ++n) {
-            const ShiftedError e = shifted_error(truth, instants, series[n].estimates,
-                                                 series[n].joint, series[n].derivative_order,
-                                                 options.min_s, false);
-            results[n] = {options.min_s, std::sqrt(e.mean_squared), 1};
-        }
+
+    if (options.max_s == options.min_s) {  // an empty range: the delay is its one value
+        std::vector<ShiftedSeries> batch;
+        for (const auto& s : series)
+            batch.push_back({s.estimates, s.joint, s.derivative_order, options.min_s});
+        std::vector<ShiftedError> errors(series.size());
+        shifted_errors(truth, instants, batch, false, errors);
+        for (std::size_t n = 0; n < series.size(); ++n)
+            results[n] = {options.min_s, std::sqrt(errors[n].mean_squared), 1};
         return results;
     }
-    const std::vector<double> coarse = coarse_minima(truth, instants, series, grid, options);
+
+    const CoarseGrid grid = make_grid(instants, options);
+    const std::size_t stride =
+        (instants.count + std::max<std::size_t>(options.coarse_samples, 1) - 1) /
+        std::max<std::size_t>(options.coarse_samples, 1);
+    const EstimateInstants subset = thinned(instants, stride);
+    const std::vector<double> coarse = coarse_minima(truth, subset, series, stride, grid);
+    // A subset of half or a third of the estimates saves less than its own sweeps cost.
+    // Brackets of a few coarse steps: room for a coarse minimum that the subset's noise put a
+    // step or two off, while staying inside the basin of any motion slower than ~15 Hz.
+    const double bracket_s = 4.0 * grid.step_s;
+    const Refined on_subset =
+        stride >= 4 ? refine_together(truth, subset, series, stride, coarse, bracket_s, options)
+                    : Refined{coarse, {}, 0};
+    const Refined on_all =
+        refine_together(truth, instants, series, 1, on_subset.tau_s, bracket_s, options);
     for (std::size_t n = 0; n < series.size(); ++n)
-        if (std::isfinite(coarse[n]))
-            results[n] = refine(truth, instants, series[n], coarse[n], grid.step_s, options);
+        results[n] = {on_all.tau_s[n], std::sqrt(on_all.mean_squared[n]), on_all.sweeps};
     return results;
 }
 

@@ -1,13 +1,18 @@
 // The delay of an estimate: tau* = argmin over tau in [min, max] of RMSE(xhat(t), x(t - tau)),
 // to sub-sample resolution from the dense truth, and the jitter RMSE(xhat(t), x(t - tau*)).
 //
-// Two stages, so that a 15 s estimate at 10 kHz costs a few passes over its samples:
+// Three stages, so that a 15 s estimate at 10 kHz costs a few sweeps over its samples:
 //  1. Coarse: f(tau) on a grid of step max(T/2, range/coarse_steps) (T: the estimates' mean
-//     sample period), on at most coarse_samples evenly spaced estimates, with the truth
-//     linearly interpolated between reports. One pass serves every series.
-//  2. Refine, on every estimate, with the quintic Hermite truth: safeguarded Newton iterations
-//     on f'(tau) = 0 inside one coarse step either side of the coarse minimum; a step that
-//     leaves the bracket is replaced by bisection. Stops when a step is below tolerance_s.
+//     sample period), on every ceil(n/coarse_samples)-th estimate, with the truth linearly
+//     interpolated between reports.
+//  2. Subset refinement, on the same subset with the quintic Hermite truth (when the subset is
+//     at most a quarter of the estimates): the root of f'(tau) within four coarse steps either
+//     side of the coarse minimum, by Gauss-Newton steps
+//     until f' has changed sign, then Illinois regula falsi on the bracket (bisection when a
+//     step leaves it).
+//  3. Full refinement: the same iterations on every estimate, from the subset's minimum, within
+//     four coarse steps of it, until a step is below tolerance_s (typically three sweeps).
+// Every series (joint x quantity) is refined in the same sweeps, each at its own shift.
 // See docs/metrics.md (Delay).
 #pragma once
 
@@ -27,21 +32,23 @@ struct DelaySeries {
 struct DelaySearchOptions {
     double min_s = -0.05;
     double max_s = 0.5;
-    std::size_t coarse_samples = 2048;  // estimates used by the coarse grid
-    std::size_t coarse_steps = 256;     // at most this many coarse steps over the range
-    double tolerance_s = 1e-9;
+    std::size_t coarse_samples = 256;  // estimates used by stages 1 and 2
+    std::size_t coarse_steps = 128;    // at most this many coarse steps over the range
+    // Below ~1e-7 s, f(tau) of accelerations carries the truth's own rounding (amplified by the
+    // interpolant's derivatives); 1e-8 s is 1/10000 of a 10 kHz sample period.
+    double tolerance_s = 1e-8;
     int max_iterations = 40;
 };
 
 struct DelayEstimate {
     double delay_s = std::numeric_limits<double>::quiet_NaN();
     double jitter = std::numeric_limits<double>::quiet_NaN();  // RMSE at delay_s
-    int refine_passes = 0;  // full passes over the estimates in stage 2
+    int full_sweeps = 0;  // stage-3 sweeps over all estimates (shared by all series)
 };
 
 // One estimate per series. Every t_k - tau for tau in [min_s, max_s] must lie within the
 // truth; an empty `instants` gives NaN. Throws ScoringError for a bad range.
-std::vector<DelayEstimate> find_delays(const TruthInterpolator& truth,
+std::vector<DelayEstimate> find_delays(const ScoringTruth& truth,
                                        const EstimateInstants& instants,
                                        const std::vector<DelaySeries>& series,
                                        const DelaySearchOptions& options);

@@ -2,13 +2,12 @@
 #include "scoring/scores.hpp"
 
 #include "scoring/delay_search.hpp"
-#include "series/truth_interpolation.hpp"
+#include "scoring/scoring_truth.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <string>
 
 namespace estbench {
@@ -107,23 +106,18 @@ QuantityScore finish(const ErrorSums& sums, std::size_t count, bool with_varianc
     return score;
 }
 
-// The report index of each instant when every instant is a report time of a uniform truth
-// (within 1e-6 report steps), else empty.
-std::vector<std::int64_t> report_indices(const TruthInterpolator& truth, const double* times_s,
-                                         std::size_t count) {
-    std::vector<std::int64_t> indices;
-    if (!truth.uniform()) return indices;
-    indices.resize(count);
+// Whether every instant is a report time of a uniform truth (within 1e-6 report steps).
+bool on_report_grid(const TruthInterpolator& truth, const double* times_s, std::size_t count) {
+    if (!truth.uniform()) return false;
     const double h = truth.report_step_s();
     const auto last = static_cast<std::int64_t>(truth.report_count()) - 1;
     for (std::size_t k = 0; k < count; ++k) {
-        const double u = (times_s[k] - truth.start_s()) / h;
-        const auto i = static_cast<std::int64_t>(std::llround(u));
-        if (i < 0 || i > last || std::abs(times_s[k] - truth.report_time_s(i)) > 1e-6 * h)
-            return {};
-        indices[k] = i;
+        const std::int64_t i = std::llround((times_s[k] - truth.start_s()) / h);
+        if (i < 0 || i > last ||
+            std::abs(times_s[k] - truth.report_time_s(static_cast<std::size_t>(i))) > 1e-6 * h)
+            return false;
     }
-    return indices;
+    return true;
 }
 
 }  // namespace
@@ -131,13 +125,8 @@ std::vector<std::int64_t> report_indices(const TruthInterpolator& truth, const d
 std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                         const KinematicSeries& estimates,
                                         const ScoringOptions& options) {
-    std::unique_ptr<TruthInterpolator> interpolator;
-    try {
-        interpolator = std::make_unique<TruthInterpolator>(truth);
-    } catch (const TruthInterpolationError& e) {
-        throw ScoringError(e.what());
-    }
-    const TruthInterpolator& dense = *interpolator;
+    const ScoringTruth prepared(truth);
+    const TruthInterpolator& dense = prepared.interpolator();
     const std::size_t joints = dense.joint_count();
     check_estimates(estimates, joints);
     if (!(std::isfinite(options.warmup_s)))
@@ -163,7 +152,7 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
     while (first < n && times[first] < options.warmup_s) ++first;
     const std::size_t count = n - first;
     const double* scored_times = times.data() + first;
-    const std::vector<std::int64_t> grid = report_indices(dense, scored_times, count);
+    const bool on_grid = on_report_grid(dense, scored_times, count);
 
     const bool with_acceleration = !estimates.acceleration_rad_s2.data.empty();
     const bool with_variance = estimates.has_variances();
@@ -177,10 +166,11 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
         const std::size_t row = first + k;
         const double* truth_velocity;
         const double* truth_acceleration;
-        if (!grid.empty()) {
-            truth_velocity = truth.velocity_rad_s.row_data(static_cast<std::size_t>(grid[k]));
-            truth_acceleration =
-                truth.acceleration_rad_s2.row_data(static_cast<std::size_t>(grid[k]));
+        if (on_grid) {
+            const auto report = static_cast<std::size_t>(
+                std::llround((scored_times[k] - dense.start_s()) / dense.report_step_s()));
+            truth_velocity = truth.velocity_rad_s.row_data(report);
+            truth_acceleration = truth.acceleration_rad_s2.row_data(report);
         } else {
             dense.sample(scored_times[k], q.data(), qd.data(), qdd.data());
             truth_velocity = qd.data();
@@ -211,9 +201,8 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
     while (delay_end > delay_first &&
            scored_times[delay_end - 1] - options.delay_search_min_s > dense.end_s() + tolerance_s)
         --delay_end;
-    const EstimateInstants instants{scored_times + delay_first,
-                                    grid.empty() ? nullptr : grid.data() + delay_first,
-                                    delay_end - delay_first};
+    const EstimateInstants instants{scored_times + delay_first, delay_end - delay_first, 1,
+                                    on_grid};
     std::vector<DelaySeries> series;
     for (std::size_t j = 0; j < joints && instants.count > 0; ++j)
         series.push_back({{estimates.velocity_rad_s.data.data() + (first + delay_first) * joints + j,
@@ -229,7 +218,7 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
     search.min_s = options.delay_search_min_s;
     search.max_s = options.delay_search_max_s;
     const std::vector<DelayEstimate> delays =
-        instants.count > 0 ? find_delays(dense, instants, series, search)
+        instants.count > 0 ? find_delays(prepared, instants, series, search)
                            : std::vector<DelayEstimate>(2 * joints);
 
     std::vector<JointScore> scores(joints);

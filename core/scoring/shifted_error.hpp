@@ -1,4 +1,4 @@
-// The mean squared error of one estimated quantity against the truth shifted in time, and its
+// The mean squared error of estimated quantities against the truth shifted in time, and its
 // first two derivatives in the shift: the function the delay search minimizes.
 //
 //   f(tau)   = mean_k (xhat_k - x(t_k - tau))^2
@@ -10,29 +10,41 @@
 // >= 0 and avoids x'' (for accelerations the interpolant's 4th derivative, which amplifies
 // the truth's rounding by ~720/h^4); the term it drops averages out when the errors are
 // uncorrelated with x'' and vanishes at a perfect fit.
+//
+// One sweep over the estimates evaluates many series, each at its own shift: the truth rows a
+// sample needs are then loaded once for all of them.
 #pragma once
 
-#include "series/truth_interpolation.hpp"
+#include "scoring/scoring_truth.hpp"
 
 #include <cstddef>
-#include <cstdint>
+#include <span>
 
 namespace estbench {
 
-// The estimate instants of a run of samples. When every instant is a truth report time of a
-// uniform truth, report_index[k] is its report, and a shift moves every sample by the same
-// fraction of a report step: one set of weights serves all samples (the fast path).
+// The estimate instants t_k = time_s[k * stride], k < count. on_report_grid: every instant is
+// a report time of a uniform truth (within 1e-6 report steps), so that a shift moves every
+// sample by the same fraction of a report step and one set of weights serves all (fast path).
 struct EstimateInstants {
     const double* time_s = nullptr;
-    const std::int64_t* report_index = nullptr;  // nullptr: instants between report times
     std::size_t count = 0;
+    std::size_t stride = 1;
+    bool on_report_grid = false;
+    double at(std::size_t k) const { return time_s[k * stride]; }
 };
 
-// One estimated quantity: xhat_k = values[k * stride].
+// One estimated quantity: xhat_k = values[k * stride] (the same k as the instants).
 struct EstimateValues {
     const double* values = nullptr;
     std::size_t stride = 1;
     double at(std::size_t k) const { return values[k * stride]; }
+};
+
+struct ShiftedSeries {
+    EstimateValues estimates;
+    std::size_t joint = 0;
+    int derivative_order = 1;  // 1: velocity, 2: acceleration
+    double tau_s = 0.0;
 };
 
 struct ShiftedError {
@@ -41,10 +53,13 @@ struct ShiftedError {
     double curvature = 0.0;     // Gauss-Newton f'' (per s^2)
 };
 
-// f (and, if with_derivatives, f' and f'') for one joint at shift tau_s. Every t_k - tau_s must
-// lie within the truth's report times.
-ShiftedError shifted_error(const TruthInterpolator& truth, const EstimateInstants& instants,
-                           const EstimateValues& estimates, std::size_t joint,
-                           int derivative_order, double tau_s, bool with_derivatives);
+// f (and, if with_derivatives, f' and f'') of every series at its tau_s, in one sweep; out has
+// one element per series. Every t_k - tau_s must lie within the truth's report times.
+void shifted_errors(const ScoringTruth& truth, const EstimateInstants& instants,
+                    std::span<const ShiftedSeries> series, bool with_derivatives,
+                    std::span<ShiftedError> out);
+
+ShiftedError shifted_error(const ScoringTruth& truth, const EstimateInstants& instants,
+                           const ShiftedSeries& series, bool with_derivatives);
 
 }  // namespace estbench

@@ -9,47 +9,6 @@ namespace estbench {
 
 namespace {
 
-// The basis polynomials' s-derivatives of order r, by Horner's rule. Returns
-// {H1, H2, H3, H4, H5} derivatives (H0 = 1 - H5 is not needed).
-struct BasisValues {
-    double h1, h2, h3, h4, h5;
-};
-
-BasisValues basis(double s, int r) {
-    switch (r) {
-    case 0:
-        return {s * (1.0 + s * s * (-6.0 + s * (8.0 - 3.0 * s))),
-                0.5 * s * s * (1.0 + s * (-3.0 + s * (3.0 - s))),
-                0.5 * s * s * s * (1.0 + s * (-2.0 + s)),
-                s * s * s * (-4.0 + s * (7.0 - 3.0 * s)),
-                s * s * s * (10.0 + s * (-15.0 + 6.0 * s))};
-    case 1:
-        return {1.0 + s * s * (-18.0 + s * (32.0 - 15.0 * s)),
-                0.5 * s * (2.0 + s * (-9.0 + s * (12.0 - 5.0 * s))),
-                0.5 * s * s * (3.0 + s * (-8.0 + 5.0 * s)),
-                s * s * (-12.0 + s * (28.0 - 15.0 * s)),
-                s * s * (30.0 + s * (-60.0 + 30.0 * s))};
-    case 2:
-        return {s * (-36.0 + s * (96.0 - 60.0 * s)),
-                0.5 * (2.0 + s * (-18.0 + s * (36.0 - 20.0 * s))),
-                0.5 * s * (6.0 + s * (-24.0 + 20.0 * s)),
-                s * (-24.0 + s * (84.0 - 60.0 * s)),
-                s * (60.0 + s * (-180.0 + 120.0 * s))};
-    case 3:
-        return {-36.0 + s * (192.0 - 180.0 * s),
-                0.5 * (-18.0 + s * (72.0 - 60.0 * s)),
-                0.5 * (6.0 + s * (-48.0 + 60.0 * s)),
-                -24.0 + s * (168.0 - 180.0 * s),
-                60.0 + s * (-360.0 + 360.0 * s)};
-    case 4:
-        return {192.0 - 360.0 * s, 0.5 * (72.0 - 120.0 * s), 0.5 * (-48.0 + 120.0 * s),
-                168.0 - 360.0 * s, -360.0 + 720.0 * s};
-    default:
-        throw TruthInterpolationError("quintic Hermite derivative order " + std::to_string(r) +
-                                      " is not available (expected 0 to 4)");
-    }
-}
-
 std::string seconds_text(double t_s) {
     char text[64];
     std::snprintf(text, sizeof text, "%.10g s", t_s);
@@ -64,22 +23,25 @@ double power_of_step(double h_s, int e) {
     return e < 0 ? 1.0 / value : value;
 }
 
+HermiteBasis hermite_basis_checked(double s, int derivative_order) {
+    if (derivative_order < 0 || derivative_order > 4)
+        throw TruthInterpolationError("quintic Hermite derivative order " +
+                                      std::to_string(derivative_order) +
+                                      " is not available (expected 0 to 4)");
+    return hermite_basis(s, derivative_order);
+}
+
 }  // namespace
 
-HermiteWeights hermite_weights(double s, double h_s, int derivative_order) {
-    const BasisValues b = basis(s, derivative_order);
+HermiteScales hermite_scales(double h_s, int derivative_order) {
     // d^r/dt^r = h^-r d^r/ds^r; the data terms carry h (velocity) and h^2 (acceleration).
-    const double position_scale = power_of_step(h_s, -derivative_order);
-    const double velocity_scale = power_of_step(h_s, 1 - derivative_order);
-    const double acceleration_scale = power_of_step(h_s, 2 - derivative_order);
-    HermiteWeights w;
-    w.base = derivative_order == 0 ? 1.0 : 0.0;
-    w.q_difference = b.h5 * position_scale;
-    w.velocity_start = b.h1 * velocity_scale;
-    w.acceleration_start = b.h2 * acceleration_scale;
-    w.velocity_end = b.h4 * velocity_scale;
-    w.acceleration_end = b.h3 * acceleration_scale;
-    return w;
+    return {power_of_step(h_s, -derivative_order), power_of_step(h_s, 1 - derivative_order),
+            power_of_step(h_s, 2 - derivative_order), derivative_order == 0 ? 1.0 : 0.0};
+}
+
+HermiteWeights hermite_weights(double s, double h_s, int derivative_order) {
+    return hermite_weights(hermite_basis_checked(s, derivative_order),
+                           hermite_scales(h_s, derivative_order));
 }
 
 TruthInterpolator::TruthInterpolator(const KinematicSeries& truth)

@@ -36,7 +36,66 @@ struct HermiteWeights {
     double acceleration_end = 0.0;
 };
 
-// derivative_order 0..4 (position .. snap); s in [0, 1]; h_s > 0.
+// The basis polynomials' r-th s-derivatives (H0 = 1 - H5 is not needed):
+//   H1 = s - 6s^3 + 8s^4 - 3s^5            (qd at the start)
+//   H2 = (s^2 - 3s^3 + 3s^4 - s^5) / 2     (qdd at the start)
+//   H3 = (s^3 - 2s^4 + s^5) / 2            (qdd at the end)
+//   H4 = -4s^3 + 7s^4 - 3s^5               (qd at the end)
+//   H5 = 10s^3 - 15s^4 + 6s^5              (q at the end)
+struct HermiteBasis {
+    double h1, h2, h3, h4, h5;
+};
+
+// derivative_order 0..4 (others give zeros; hermite_weights() checks).
+inline HermiteBasis hermite_basis(double s, int derivative_order) {
+    switch (derivative_order) {
+    case 0:
+        return {s * (1.0 + s * s * (-6.0 + s * (8.0 - 3.0 * s))),
+                0.5 * s * s * (1.0 + s * (-3.0 + s * (3.0 - s))),
+                0.5 * s * s * s * (1.0 + s * (-2.0 + s)),
+                s * s * s * (-4.0 + s * (7.0 - 3.0 * s)),
+                s * s * s * (10.0 + s * (-15.0 + 6.0 * s))};
+    case 1:
+        return {1.0 + s * s * (-18.0 + s * (32.0 - 15.0 * s)),
+                0.5 * s * (2.0 + s * (-9.0 + s * (12.0 - 5.0 * s))),
+                0.5 * s * s * (3.0 + s * (-8.0 + 5.0 * s)),
+                s * s * (-12.0 + s * (28.0 - 15.0 * s)),
+                s * s * (30.0 + s * (-60.0 + 30.0 * s))};
+    case 2:
+        return {s * (-36.0 + s * (96.0 - 60.0 * s)),
+                0.5 * (2.0 + s * (-18.0 + s * (36.0 - 20.0 * s))),
+                0.5 * s * (6.0 + s * (-24.0 + 20.0 * s)),
+                s * (-24.0 + s * (84.0 - 60.0 * s)),
+                s * (60.0 + s * (-180.0 + 120.0 * s))};
+    case 3:
+        return {-36.0 + s * (192.0 - 180.0 * s),
+                0.5 * (-18.0 + s * (72.0 - 60.0 * s)),
+                0.5 * (6.0 + s * (-48.0 + 60.0 * s)),
+                -24.0 + s * (168.0 - 180.0 * s),
+                60.0 + s * (-360.0 + 360.0 * s)};
+    case 4:
+        return {192.0 - 360.0 * s, 0.5 * (72.0 - 120.0 * s), 0.5 * (-48.0 + 120.0 * s),
+                168.0 - 360.0 * s, -360.0 + 720.0 * s};
+    default:
+        return {0.0, 0.0, 0.0, 0.0, 0.0};
+    }
+}
+
+// The powers of the interval step that turn s-derivatives into t-derivatives of order r:
+// h^-r for the q difference, h^(1-r) for velocities, h^(2-r) for accelerations; base = 1 for
+// r = 0. h^0 is exactly 1, so that a report time returns the reported value bit for bit.
+struct HermiteScales {
+    double position, velocity, acceleration, base;
+};
+HermiteScales hermite_scales(double h_s, int derivative_order);
+
+inline HermiteWeights hermite_weights(const HermiteBasis& b, const HermiteScales& c) {
+    return {c.base, b.h5 * c.position, b.h1 * c.velocity, b.h2 * c.acceleration,
+            b.h4 * c.velocity, b.h3 * c.acceleration};
+}
+
+// derivative_order 0..4 (position .. snap; throws TruthInterpolationError otherwise);
+// s in [0, 1]; h_s > 0.
 HermiteWeights hermite_weights(double s, double h_s, int derivative_order);
 
 // A report interval and the position in it: t = t_interval + s * h.

@@ -1,0 +1,8 @@
+# Scoring metrics on hand-made inputs with known answers, and the CPU-cost summary.
+estbench_add_test(scoring_tests
+  SOURCES
+    test_score_precision.cpp
+    test_score_delay.cpp
+    test_score_consistency.cpp
+    test_cpu_cost.cpp
+  LIBRARIES estbench_scoring estbench_sensor)
