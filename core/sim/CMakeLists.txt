@@ -5,6 +5,9 @@
 add_library(estbench_sim STATIC
   arm_model.cpp
   arm_forces.cpp
+  plant.cpp
+  truth_recorder.cpp
+  dense_reports.cpp
   simulate.cpp
   kinematics.cpp)
 target_include_directories(estbench_sim PUBLIC ${ESTBENCH_CORE_DIR})

@@ -29,11 +29,24 @@ struct PayloadEvent {
     bool attach = true;
 };
 
-// Simbody's error-controlled integrators. Runge-Kutta-Merson (explicit, 4th order) is the
-// default: its error control behaves (errors shrink with the accuracy setting). CPodes BDF
-// (Newton iteration) takes far fewer steps where the smoothed Coulomb friction is stiff, but
-// here its errors did not shrink below ~1e-5 rad when the accuracy was tightened past 1e-8.
-enum class IntegratorKind { runge_kutta_merson, cpodes_bdf };
+// Simbody's error-controlled integrators. CPodes BDF (variable order 1-5, Newton iteration)
+// is the default: the smoothed Coulomb friction is stiff near zero speed, where explicit
+// Runge-Kutta-Merson has to take ~1 ms steps; on the pick-and-place motion BDF needs 4x fewer
+// steps for the same accuracy. Its steps are capped at 10 ms: on a motion that is exactly a
+// polynomial (a minimum-jerk move tracked by an exact model) BDF's error estimate vanishes and
+// uncapped steps let errors grow to 1e-5 rad.
+enum class IntegratorKind { cpodes_bdf, runge_kutta_merson };
+
+// How u-dot is obtained at report times that fall inside an integrator step (q and u there are
+// always the cubic Hermite dense output Simbody itself uses):
+//   realized:     Simbody realizes the interpolated state to Stage::Acceleration, one realize
+//                 (~15-25 us with Debian's Simbody) per report; exact for that state.
+//   interpolated: u-dot is realized at every step end only (the integrator needs it there
+//                 anyway) and interpolated between them by a cubic through the four nearest
+//                 step ends; free, with a small interpolation error (measured and bounded in
+//                 tests/sim/test_truth_acceleration.cpp). Torques are interpolated the same way.
+// Reports that coincide with step ends are exact in both modes.
+enum class AccelerationReports { realized, interpolated };
 
 struct SimulationOptions {
     double report_rate_hz = 10000.0;  // truth reported at k / report_rate_hz exactly, k = 0, 1, ...
@@ -46,7 +59,8 @@ struct SimulationOptions {
     std::vector<double> initial_qd_rad_s;  // empty: the reference at t = 0 (zeros if no control)
     std::optional<PayloadSpec> payload;
     std::vector<PayloadEvent> payload_events;  // sorted by time
-    IntegratorKind integrator = IntegratorKind::runge_kutta_merson;
+    IntegratorKind integrator = IntegratorKind::cpodes_bdf;
+    AccelerationReports acceleration_reports = AccelerationReports::realized;
     // Computed-torque controller: desired acceleration qdd_ref + Kp e + Kd edot with
     // Kp = wn^2, Kd = 2 wn (critically damped error dynamics if the model were exact).
     double controller_natural_frequency_rad_s = 60.0;

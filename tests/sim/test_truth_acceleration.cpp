@@ -104,5 +104,38 @@ TEST(TruthAcceleration, DenseReportsMatchStepEndReports) {
     for (std::size_t k = 0; k < b.truth.sample_count(); ++k) EXPECT_EQ(b.truth.time_s[k], double(k) / 1000.0);
 }
 
+
+// AccelerationReports::interpolated: the same steps, the same q and u, and u-dot within a
+// stated bound of the realized one (largest where a minimum-jerk segment starts or ends, whose
+// jerk jump puts a kink in u-dot that a cubic through neighbouring step ends rounds off).
+TEST(TruthAcceleration, InterpolatedAccelerationsStayNearRealizedOnes) {
+    const RobotDescription robot = testing::load_jaco();
+    std::vector<double> target = robot.home_q_rad;
+    for (std::size_t j = 0; j < target.size(); ++j) target[j] += (j % 2 ? -0.5 : 0.6);
+    const testing::MinimumJerkMove move(robot.home_q_rad, target, 0.3, 1.8, 0.9);
+    SimulationOptions realized;
+    realized.report_rate_hz = 1000.0;
+    realized.payload = PayloadSpec{};
+    realized.payload_events = {{0.2, true}, {2.5, false}};
+    SimulationOptions interpolated = realized;
+    interpolated.acceleration_reports = AccelerationReports::interpolated;
+    const SimulationResult a = simulate(robot, move, realized);
+    const SimulationResult b = simulate(robot, move, interpolated);
+    ASSERT_EQ(a.integrator_steps, b.integrator_steps);
+    EXPECT_EQ(a.truth.position_rad.data, b.truth.position_rad.data);
+    EXPECT_EQ(a.truth.velocity_rad_s.data, b.truth.velocity_rad_s.data);
+    double da = 0, dtau = 0, peak = 0;
+    for (std::size_t i = 0; i < a.truth.acceleration_rad_s2.data.size(); ++i) {
+        da = std::max(da, std::abs(a.truth.acceleration_rad_s2.data[i] - b.truth.acceleration_rad_s2.data[i]));
+        dtau = std::max(dtau, std::abs(a.applied_torque_nm.data[i] - b.applied_torque_nm.data[i]));
+        peak = std::max(peak, std::abs(a.truth.acceleration_rad_s2.data[i]));
+    }
+    std::printf("[ figure ] interpolated vs realized u-dot: max difference %.3g rad/s^2 (peak |udot| %.3g), torque "
+                "%.3g N·m, %ld steps\n",
+                da, peak, dtau, a.integrator_steps);
+    EXPECT_LT(da, 3e-3);
+    EXPECT_LT(dtau, 3e-3);
+}
+
 }  // namespace
 }  // namespace estbench
