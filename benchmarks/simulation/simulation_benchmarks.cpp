@@ -9,7 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace estbench {
 namespace {
@@ -45,7 +47,7 @@ void BM_SimulatePickAndPlace(benchmark::State& state) {
     options.acceleration_reports = state.range(1) ? AccelerationReports::interpolated : AccelerationReports::realized;
     options.payload = PayloadSpec{};
     options.payload_events = {{3.5, true}, {8.1, false}};
-    double wall_s = 0.0, simulated_s = 0.0;
+    double wall_s = 0.0, simulated_s = 0.0, speed_ratio = 0.0, torque_ratio = 0.0;
     long steps = 0;
     std::size_t reports = 0;
     for (auto _ : state) {
@@ -56,10 +58,21 @@ void BM_SimulatePickAndPlace(benchmark::State& state) {
         steps = result.integrator_steps;
         reports = result.truth.sample_count();
         benchmark::DoNotOptimize(result.truth.acceleration_rad_s2.data.data());
+        state.PauseTiming();
+        for (std::size_t k = 0; k < reports; ++k)
+            for (std::size_t j = 0; j < motion.robot.joint_count(); ++j) {
+                const JointDescription& joint = motion.robot.joints[j];
+                speed_ratio = std::max(speed_ratio, std::abs(result.truth.velocity_rad_s.at(k, j)) / joint.velocity_limit_rad_s);
+                torque_ratio = std::max(torque_ratio, std::abs(result.applied_torque_nm.at(k, j)) / joint.peak_torque_nm);
+            }
+        state.ResumeTiming();
     }
     state.counters["x_real_time"] = simulated_s / wall_s;
     state.counters["integrator_steps"] = double(steps);
     state.counters["reports"] = double(reports);
+    // How hard the motion drives the arm: max over joints of |qd| / speed limit, |tau| / peak.
+    state.counters["peak_speed_of_limit"] = speed_ratio;
+    state.counters["peak_torque_of_peak"] = torque_ratio;
 }
 BENCHMARK(BM_SimulatePickAndPlace)
     ->ArgNames({"report_hz", "interpolated"})

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace estbench {
@@ -21,6 +22,8 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 TEST(ForwardKinematics, JacoHomeIsKinovaRosHomePose) {
     const RobotDescription robot = testing::load_jaco();
     const Pose home = forward_kinematics(robot, robot.home_q_rad);
+    std::printf("[ figure ] FK at Home: (%.5f, %.5f, %.5f) m, %.2f mm from kinova-ros's home pose\n", home.position_m[0],
+                home.position_m[1], home.position_m[2], 1e3 * distance(home.position_m, {0.2123, -0.2572, 0.5096}));
     // kinova-ros pose_action_client.py default home pose (jaco2-facts.md 1.5).
     EXPECT_LT(distance(home.position_m, {0.2123, -0.2572, 0.5096}), 3e-3);
     // The URDF chain evaluated independently in jaco2-facts.md 1.5 (rounded to 0.1 mm).
@@ -64,6 +67,8 @@ TEST(ForwardKinematics, JacoAgreesWithKinovaDhTable) {
             for (int j = 0; j < 3; ++j)
                 worst_rotation = std::max(worst_rotation, std::abs(pose.rotation[std::size_t(3 * i + j)] - dh.linear()(i, j)));
     }
+    std::printf("[ figure ] URDF chain vs Kinova DH table over 50 configurations: %.3g m, rotation entries %.3g\n",
+                worst_position_m, worst_rotation);
     // jaco2-facts.md 1.5 found 7.5e-5 from the URDF's rounded wrist offsets (0.03703, 0.06414).
     EXPECT_LT(worst_position_m, 1e-4);
     EXPECT_LT(worst_rotation, 1e-4);
