@@ -32,7 +32,6 @@ double percentile(std::span<const double> values, double p);
 // std::invalid_argument otherwise, or for a negative or NaN duration). An empty span gives
 // NaN figures.
 CpuCostSummary summarize_cpu_cost(std::span<const double> update_ns, std::size_t joint_count);
-CpuCostSummary summarize_cpu_cost(std::span<const std::int64_t> update_ns,
-                                  std::size_t joint_count);
+CpuCostSummary summarize_cpu_cost(std::span<const std::int64_t> update_ns, std::size_t joint_count);
 
 }  // namespace estbench

@@ -31,8 +31,8 @@ CoarseGrid make_grid(const EstimateInstants& instants, const DelaySearchOptions&
                                 static_cast<double>(instants.count - 1);
         step_s = std::max(step_s, 0.5 * period_s);
     }
-    const auto steps = std::max<std::size_t>(
-        static_cast<std::size_t>(std::ceil(range_s / step_s - 1e-9)), 1);
+    const auto steps =
+        std::max<std::size_t>(static_cast<std::size_t>(std::ceil(range_s / step_s - 1e-9)), 1);
     CoarseGrid grid;
     grid.step_s = range_s / static_cast<double>(steps);
     for (std::size_t g = 0; g < steps; ++g)
@@ -115,7 +115,7 @@ struct Refined {
 struct RootBracket {
     double lo = 0.0, hi = 0.0;
     double slope_lo = not_found, slope_hi = not_found;  // f' at the ends, once evaluated
-    int last_side = 0;                                   // -1: lo moved last, +1: hi moved last
+    int last_side = 0;                                  // -1: lo moved last, +1: hi moved last
 
     // Takes in f' at tau; returns the next shift to evaluate.
     double next(double tau, const ShiftedError& at) {
@@ -171,8 +171,7 @@ Refined refine_together(const ScoringTruth& truth, const EstimateInstants& insta
         for (std::size_t i = 0; i < moving.size(); ++i) {
             const std::size_t n = moving[i];
             at[n] = evaluated[i];
-            if (std::isnan(result.mean_squared[n]) ||
-                at[n].mean_squared < result.mean_squared[n]) {
+            if (std::isnan(result.mean_squared[n]) || at[n].mean_squared < result.mean_squared[n]) {
                 result.mean_squared[n] = at[n].mean_squared;
                 result.tau_s[n] = tau[n];
             }
@@ -197,8 +196,7 @@ Refined refine_together(const ScoringTruth& truth, const EstimateInstants& insta
 
 }  // namespace
 
-std::vector<DelayEstimate> find_delays(const ScoringTruth& truth,
-                                       const EstimateInstants& instants,
+std::vector<DelayEstimate> find_delays(const ScoringTruth& truth, const EstimateInstants& instants,
                                        const std::vector<DelaySeries>& series,
                                        const DelaySearchOptions& options) {
     if (!(std::isfinite(options.min_s) && std::isfinite(options.max_s) &&

@@ -48,8 +48,7 @@ struct DelayEstimate {
 
 // One estimate per series. Every t_k - tau for tau in [min_s, max_s] must lie within the
 // truth; an empty `instants` gives NaN. Throws ScoringError for a bad range.
-std::vector<DelayEstimate> find_delays(const ScoringTruth& truth,
-                                       const EstimateInstants& instants,
+std::vector<DelayEstimate> find_delays(const ScoringTruth& truth, const EstimateInstants& instants,
                                        const std::vector<DelaySeries>& series,
                                        const DelaySearchOptions& options);
 

@@ -39,10 +39,9 @@ void check_estimates(const KinematicSeries& estimates, std::size_t joints) {
                            std::to_string(joints) + " joints");
     const auto optional_sized = [&](const JointMatrix& m, const char* what) {
         if (!m.data.empty() && !sized(m, n, joints))
-            throw ScoringError(std::string("the estimates have ") +
-                               std::to_string(m.data.size()) + " " + what + " values for " +
-                               std::to_string(n) + " times x " + std::to_string(joints) +
-                               " joints");
+            throw ScoringError(std::string("the estimates have ") + std::to_string(m.data.size()) +
+                               " " + what + " values for " + std::to_string(n) + " times x " +
+                               std::to_string(joints) + " joints");
     };
     optional_sized(estimates.acceleration_rad_s2, "acceleration");
     optional_sized(estimates.velocity_variance, "velocity variance");
@@ -130,7 +129,8 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
     const std::size_t joints = dense.joint_count();
     check_estimates(estimates, joints);
     if (!(std::isfinite(options.warmup_s)))
-        throw ScoringError("warm-up time " + seconds_text(options.warmup_s) + ": expected a finite time");
+        throw ScoringError("warm-up time " + seconds_text(options.warmup_s) +
+                           ": expected a finite time");
     if (!(std::isfinite(options.delay_search_min_s) && std::isfinite(options.delay_search_max_s) &&
           options.delay_search_min_s <= options.delay_search_max_s))
         throw ScoringError("delay search range [" + seconds_text(options.delay_search_min_s) +
@@ -179,7 +179,8 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
         for (std::size_t j = 0; j < joints; ++j) {
             const double v_error = estimates.velocity_rad_s.at(row, j) - truth_velocity[j];
             velocity[j].add(v_error, truth_velocity[j]);
-            if (with_variance) velocity[j].add_variance(v_error, estimates.velocity_variance.at(row, j));
+            if (with_variance)
+                velocity[j].add_variance(v_error, estimates.velocity_variance.at(row, j));
             if (with_acceleration) {
                 const double a_error =
                     estimates.acceleration_rad_s2.at(row, j) - truth_acceleration[j];
@@ -205,21 +206,23 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                     on_grid};
     std::vector<DelaySeries> series;
     for (std::size_t j = 0; j < joints && instants.count > 0; ++j)
-        series.push_back({{estimates.velocity_rad_s.data.data() + (first + delay_first) * joints + j,
-                           joints},
-                          j, 1});
+        series.push_back(
+            {{estimates.velocity_rad_s.data.data() + (first + delay_first) * joints + j, joints},
+             j,
+             1});
     if (with_acceleration)
         for (std::size_t j = 0; j < joints && instants.count > 0; ++j)
             series.push_back(
                 {{estimates.acceleration_rad_s2.data.data() + (first + delay_first) * joints + j,
                   joints},
-                 j, 2});
+                 j,
+                 2});
     DelaySearchOptions search;
     search.min_s = options.delay_search_min_s;
     search.max_s = options.delay_search_max_s;
-    const std::vector<DelayEstimate> delays =
-        instants.count > 0 ? find_delays(prepared, instants, series, search)
-                           : std::vector<DelayEstimate>(2 * joints);
+    const std::vector<DelayEstimate> delays = instants.count > 0
+                                                  ? find_delays(prepared, instants, series, search)
+                                                  : std::vector<DelayEstimate>(2 * joints);
 
     std::vector<JointScore> scores(joints);
     for (std::size_t j = 0; j < joints; ++j) {
@@ -232,9 +235,9 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
         score.vel_nees = v.nees;
         score.vel_delay_s = delays[j].delay_s;
         score.vel_jitter = delays[j].jitter;
-        const QuantityScore a = with_acceleration ? finish(acceleration[j], count,
-                                                           with_acceleration_variance)
-                                                  : QuantityScore{};
+        const QuantityScore a = with_acceleration
+                                    ? finish(acceleration[j], count, with_acceleration_variance)
+                                    : QuantityScore{};
         score.acc_rmse = a.rmse;
         score.acc_nrmse = a.nrmse;
         score.acc_max_abs = a.max_abs;

@@ -1,6 +1,6 @@
 // A truth series as the scoring reads it: its interpolator and the row-major q, qd, qdd read
-// in place (no copy: on this VM a fresh 20 MB copy costs ~90 ms of page faults, more than
-// scoring a 10 kHz estimate).
+// in place. No copy: a 15 s, 10 kHz, 6-joint truth is 20 MB, whose fresh pages cost more than
+// scoring a 10 kHz estimate on a virtual machine.
 #pragma once
 
 #include "series/truth_interpolation.hpp"

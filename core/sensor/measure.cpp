@@ -50,8 +50,7 @@ public:
         }
         if (probability_ <= 0.0 || !(random_.uniform01() < probability_)) return false;
         std::uint64_t length = 1;
-        while (continue_probability_ > 0.0 && random_.uniform01() < continue_probability_)
-            ++length;
+        while (continue_probability_ > 0.0 && random_.uniform01() < continue_probability_) ++length;
         remaining_in_burst_ = length - 1;
         return true;
     }
@@ -73,9 +72,9 @@ public:
 
     double next() {
         switch (kind_) {
-        case NoiseKind::uniform: return scale_ * random_.uniform_symmetric();
-        case NoiseKind::gaussian: return scale_ * random_.standard_normal();
-        case NoiseKind::none: break;
+            case NoiseKind::uniform: return scale_ * random_.uniform_symmetric();
+            case NoiseKind::gaussian: return scale_ * random_.standard_normal();
+            case NoiseKind::none: break;
         }
         return 0.0;
     }
@@ -99,8 +98,10 @@ void check_truth(const KinematicSeries& truth) {
                                std::to_string(joints) + " joints");
     for (std::size_t i = 1; i < n; ++i)
         if (!(truth.time_s[i] > truth.time_s[i - 1]))
-            throw SensorModelError("the truth's report times are not strictly increasing at "
-                                   "report " + std::to_string(i));
+            throw SensorModelError(
+                "the truth's report times are not strictly increasing at "
+                "report " +
+                std::to_string(i));
 }
 
 }  // namespace
@@ -181,7 +182,8 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
                     "sensor '" + sensor.name + "': sample instant " + number_text(nominal_s) +
                     " s at " + number_text(rate_hz) + " Hz is not a truth report time (nearest " +
                     number_text(report_times[report]) + " s; the truth is reported every " +
-                    number_text(report_step_s) + " s): the rate must divide the truth's report "
+                    number_text(report_step_s) +
+                    " s): the rate must divide the truth's report "
                     "rate, or set interpolate_truth: true");
             instant_s = report_times[report];
             const double* row = truth.position_rad.row_data(report);

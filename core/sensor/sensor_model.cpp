@@ -23,9 +23,9 @@ std::string sensor_label(const SensorModel& sensor) {
 
 std::optional<double> SensorModel::declared_noise_bound_rad() const {
     switch (noise) {
-    case NoiseKind::uniform: return noise_bound_rad;
-    case NoiseKind::gaussian: return 3.0 * noise_sigma_rad;
-    case NoiseKind::none: break;
+        case NoiseKind::uniform: return noise_bound_rad;
+        case NoiseKind::gaussian: return 3.0 * noise_sigma_rad;
+        case NoiseKind::none: break;
     }
     return std::nullopt;
 }

@@ -50,14 +50,16 @@ public:
     void require_keys(std::initializer_list<const char*> allowed) const {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        if (!node_.IsMap()) fail("expected a mapping with keys " + list + ", got " + text_of_value());
+        if (!node_.IsMap())
+            fail("expected a mapping with keys " + list + ", got " + text_of_value());
         std::set<std::string> seen;
         for (const auto& entry : node_) {
             const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
             const Place key_place(where_, key_.empty() ? name : key_ + "." + name, entry.first);
             bool known = false;
             for (const char* a : allowed) known = known || name == a;
-            if (!known) key_place.fail("unknown key '" + name + "' (expected one of: " + list + ")");
+            if (!known)
+                key_place.fail("unknown key '" + name + "' (expected one of: " + list + ")");
             if (!seen.insert(name).second) key_place.fail("key '" + name + "' given twice");
         }
     }
@@ -124,12 +126,14 @@ void read_noise(const Place& noise, SensorModel& sensor) {
     const Place bound = noise.child("bound_rad");
     const Place sigma = noise.child("sigma_rad");
     if (kind_text == "uniform") {
-        if (sigma.present()) sigma.fail("sigma_rad is for gaussian noise; uniform noise takes bound_rad");
+        if (sigma.present())
+            sigma.fail("sigma_rad is for gaussian noise; uniform noise takes bound_rad");
         if (!bound.present()) noise.fail("missing key 'bound_rad' (uniform noise on [-d, d], rad)");
         sensor.noise = NoiseKind::uniform;
         sensor.noise_bound_rad = non_negative(bound, "rad");
     } else if (kind_text == "gaussian") {
-        if (bound.present()) bound.fail("bound_rad is for uniform noise; gaussian noise takes sigma_rad");
+        if (bound.present())
+            bound.fail("bound_rad is for uniform noise; gaussian noise takes sigma_rad");
         if (!sigma.present()) noise.fail("missing key 'sigma_rad' (standard deviation, rad)");
         sensor.noise = NoiseKind::gaussian;
         sensor.noise_sigma_rad = non_negative(sigma, "rad");
@@ -147,10 +151,11 @@ void read_quantization(const Place& quantization, SensorModel& sensor) {
     const Place counts = quantization.child("counts_per_turn");
     const Place step = quantization.child("step_rad");
     if (counts.present() == step.present())
-        quantization.fail("expected exactly one of counts_per_turn (encoder counts per joint "
-                          "turn) and step_rad (grid step, rad)");
+        quantization.fail(
+            "expected exactly one of counts_per_turn (encoder counts per joint "
+            "turn) and step_rad (grid step, rad)");
     if (counts.present()) {
-        for (double n : counts.numbers("a whole number of counts > 0", [](const Place& p, double v) {
+        for (double n : counts.numbers("a whole number of counts > 0", [](const Place&p, double v) {
                  if (!(v > 0.0 && v == std::floor(v)))
                      p.fail("expected a whole number of counts > 0, got " + p.text_of_value());
                  return v;
@@ -185,8 +190,8 @@ void read_drops(const Place& drops, SensorModel& sensor) {
 
 SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where) {
     const Place top(where, "", node);
-    top.require_keys({"name", "noise", "quantization", "drops", "timestamp_jitter_s",
-                      "interpolate_truth"});
+    top.require_keys(
+        {"name", "noise", "quantization", "drops", "timestamp_jitter_s", "interpolate_truth"});
     SensorModel sensor;
     if (const Place name = top.child("name"); name.present()) {
         sensor.name = name.text();

@@ -55,19 +55,19 @@ TruthInterpolator::TruthInterpolator(const KinematicSeries& truth)
         if (m.joint_count != joints_ || m.data.size() != n * joints_)
             throw TruthInterpolationError(std::string("the truth's ") + what + " has " +
                                           std::to_string(m.data.size()) + " values; expected " +
-                                          std::to_string(n * joints_) + " (" +
-                                          std::to_string(n) + " reports x " +
-                                          std::to_string(joints_) + " joints)");
+                                          std::to_string(n * joints_) + " (" + std::to_string(n) +
+                                          " reports x " + std::to_string(joints_) + " joints)");
     };
     check_size(truth.position_rad, "position");
     check_size(truth.velocity_rad_s, "velocity");
     check_size(truth.acceleration_rad_s2, "acceleration");
     for (std::size_t i = 1; i < n; ++i)
         if (!(times_[i] > times_[i - 1]))
-            throw TruthInterpolationError("the truth's report times are not strictly increasing "
-                                          "at report " + std::to_string(i) + " (t = " +
-                                          seconds_text(times_[i]) + " after " +
-                                          seconds_text(times_[i - 1]) + ")");
+            throw TruthInterpolationError(
+                "the truth's report times are not strictly increasing "
+                "at report " +
+                std::to_string(i) + " (t = " + seconds_text(times_[i]) + " after " +
+                seconds_text(times_[i - 1]) + ")");
     if (!std::isfinite(times_.front()) || !std::isfinite(times_.back()))
         throw TruthInterpolationError("the truth's report times are not finite");
     step_s_ = (times_.back() - times_.front()) / static_cast<double>(n - 1);
@@ -81,10 +81,9 @@ TruthLocation TruthInterpolator::locate(double t_s) const {
     const std::size_t n = times_.size();
     const double tolerance_s = 1e-6 * step_s_;
     if (!(t_s >= times_.front() - tolerance_s && t_s <= times_.back() + tolerance_s))
-        throw TruthInterpolationError("time " + seconds_text(t_s) +
-                                      " is outside the truth's report times [" +
-                                      seconds_text(times_.front()) + ", " +
-                                      seconds_text(times_.back()) + "]");
+        throw TruthInterpolationError(
+            "time " + seconds_text(t_s) + " is outside the truth's report times [" +
+            seconds_text(times_.front()) + ", " + seconds_text(times_.back()) + "]");
     const double t = std::clamp(t_s, times_.front(), times_.back());
     std::size_t i = 0;
     if (uniform_) {
@@ -113,10 +112,9 @@ double TruthInterpolator::value(std::size_t joint, double t_s, int derivative_or
         if (derivative_order == 1) return truth_.velocity_rad_s.data[last];
         return truth_.acceleration_rad_s2.data[last];
     }
-    return evaluate(location,
-                    hermite_weights(location.s, interval_step_s(location.interval),
-                                    derivative_order),
-                    joint);
+    return evaluate(
+        location, hermite_weights(location.s, interval_step_s(location.interval), derivative_order),
+        joint);
 }
 
 void TruthInterpolator::sample(double t_s, double* q_rad, double* qd_rad_s,

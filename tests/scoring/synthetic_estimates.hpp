@@ -11,8 +11,8 @@ namespace estbench::testing {
 
 using EstimateFunction = std::function<double(std::size_t joint, std::size_t k, double t_s)>;
 
-inline KinematicSeries synthetic_estimates(const std::vector<double>& times_s,
-                                           std::size_t joints, const EstimateFunction& velocity,
+inline KinematicSeries synthetic_estimates(const std::vector<double>& times_s, std::size_t joints,
+                                           const EstimateFunction& velocity,
                                            const EstimateFunction& acceleration) {
     KinematicSeries estimates;
     estimates.time_s = times_s;

@@ -20,7 +20,7 @@ TEST(CpuCost, PercentilesInterpolateBetweenOrderStatistics) {
     EXPECT_EQ(s.update_count, 100u);
     EXPECT_EQ(s.joint_count, 6u);
     EXPECT_DOUBLE_EQ(s.median_ns_per_update, 50.5);  // between the 50th and 51st
-    EXPECT_DOUBLE_EQ(s.p99_ns_per_update, 99.01);   // h = 99 * 0.99 = 98.01
+    EXPECT_DOUBLE_EQ(s.p99_ns_per_update, 99.01);    // h = 99 * 0.99 = 98.01
     EXPECT_EQ(s.max_ns_per_update, 100.0);
     EXPECT_DOUBLE_EQ(s.median_ns_per_joint_sample, 50.5 / 6);
     EXPECT_DOUBLE_EQ(s.p99_ns_per_joint_sample, 99.01 / 6);

@@ -79,7 +79,7 @@ TEST_F(ConsistencyCase, OverconfidentVariancesShowAsNeesAboveOne) {
 TEST_F(ConsistencyCase, ZeroVarianceIsConsistentOnlyWithAnExactEstimate) {
     KinematicSeries e = estimates(1.0);
     for (std::size_t k = 0; k < times.size(); ++k) {
-        e.velocity_variance.data[2 * k] = 0.0;  // joint 0 claims certainty
+        e.velocity_variance.data[2 * k] = 0.0;                        // joint 0 claims certainty
         e.velocity_rad_s.data[2 * k + 1] = sines[1].at(times[k], 1);  // joint 1 exact ...
         e.velocity_variance.data[2 * k + 1] = 0.0;                    // ... and certain
     }

@@ -45,8 +45,8 @@ KinematicSeries delayed(const std::vector<Sine>& sines, const std::vector<double
 TEST_F(DelayCase, AKnownShiftGivesThatDelayAndNoJitter) {
     for (double rate : {10000.0, 1000.0, 50.0}) {
         for (double shift : {0.0123, -0.02, 0.0, 0.31}) {
-            const auto scores =
-                score_estimates(truth, delayed(sines, testing::sample_times(rate, end_s), shift), {});
+            const auto scores = score_estimates(
+                truth, delayed(sines, testing::sample_times(rate, end_s), shift), {});
             for (std::size_t j = 0; j < 6; ++j) {
                 EXPECT_NEAR(scores[j].vel_delay_s, shift, 1e-8) << rate << " Hz, joint " << j;
                 EXPECT_NEAR(scores[j].acc_delay_s, shift, 1e-8) << rate << " Hz, joint " << j;
@@ -75,12 +75,13 @@ TEST_F(DelayCase, ShiftedEstimatesBetweenReportTimesAreScoredByInterpolation) {
 
 TEST_F(DelayCase, NoiseLeavesTheDelayAndShowsAsJitter) {
     const double sigma = 0.05;
-    const auto scores =
-        score_estimates(truth, delayed(sines, testing::sample_times(1000.0, end_s), 0.0123, sigma), {});
+    const auto scores = score_estimates(
+        truth, delayed(sines, testing::sample_times(1000.0, end_s), 0.0123, sigma), {});
     for (std::size_t j = 0; j < 6; ++j) {
         // Standard error of tau*: sigma / (RMS of the truth's acceleration * sqrt(10000)).
         const double w = 2.0 * std::numbers::pi * sines[j].frequency_hz;
-        const double standard_error = sigma / (sines[j].amplitude_rad * w * w / std::sqrt(2.0) * 100.0);
+        const double standard_error =
+            sigma / (sines[j].amplitude_rad * w * w / std::sqrt(2.0) * 100.0);
         EXPECT_NEAR(scores[j].vel_delay_s, 0.0123, 5.0 * standard_error) << j;
         EXPECT_NEAR(scores[j].vel_jitter, sigma, 5.0 * sigma / std::sqrt(2.0 * 10000.0)) << j;
         EXPECT_LE(scores[j].vel_jitter, scores[j].vel_rmse);
@@ -128,7 +129,8 @@ TEST_F(DelayCase, LeastSquaresSlopeOverNSamplesDelaysByNMinusOneHalfSteps) {
                 if (k + 1 < n) return 0.0;
                 double numerator = 0.0;  // samples k - n + 1 .. k, index i from the oldest
                 for (std::size_t i = 0; i < n; ++i)
-                    numerator += (i - mean_index) * sines[j].at(static_cast<double>(k + 1 + i - n) * T);
+                    numerator +=
+                        (i - mean_index) * sines[j].at(static_cast<double>(k + 1 + i - n) * T);
                 return numerator / (denominator * T);
             },
             [&](std::size_t j, std::size_t, double t) { return sines[j].at(t, 2); });
@@ -149,7 +151,9 @@ TEST_F(DelayCase, AgreesWithABruteForceScanOfTheRmse) {
     for (double& n : noise) n = 0.3 * random.standard_normal();
     const KinematicSeries estimates = synthetic_estimates(
         times, 1,
-        [&](std::size_t, std::size_t k, double t) { return 0.8 * sines[0].at(t - 0.037, 1) + noise[k]; },
+        [&](std::size_t, std::size_t k, double t) {
+            return 0.8 * sines[0].at(t - 0.037, 1) + noise[k];
+        },
         [&](std::size_t, std::size_t, double t) { return sines[0].at(t, 2); });
     KinematicSeries one_joint = testing::sine_truth({sines[0]}, 10000.0, end_s);
     const auto scores = score_estimates(one_joint, estimates, {});
@@ -177,6 +181,49 @@ TEST_F(DelayCase, AgreesWithABruteForceScanOfTheRmse) {
     EXPECT_NEAR(scores[0].vel_jitter, std::sqrt(best), 1e-9);
 }
 
+// On a signal whose energy grows over the window (a sine with a rising amplitude), a pure
+// delay is found exactly by the RMSE minimum, while the peak of the plain cross-correlation
+// mean(xhat(t) x(t - tau)) moves by milliseconds: its derivative at the true delay is half the
+// derivative of the window's energy, not zero. (docs/metrics.md, Delay.)
+TEST(DelayVersusCorrelation, RmseMinimumIsExactWhereTheCorrelationPeakIsBiased) {
+    const double w = 2.0 * std::numbers::pi;
+    const auto q = [&](double t, int r) {
+        const double a = 1.0 + 0.1 * t, da = 0.1;  // amplitude, its rate
+        if (r == 0) return a * std::sin(w * t);
+        if (r == 1) return da * std::sin(w * t) + a * w * std::cos(w * t);
+        return 2.0 * da * w * std::cos(w * t) - a * w * w * std::sin(w * t);
+    };
+    KinematicSeries truth;
+    truth.position_rad.joint_count = truth.velocity_rad_s.joint_count =
+        truth.acceleration_rad_s2.joint_count = 1;
+    for (int i = 0; i <= 105500; ++i) {
+        const double t = i / 10000.0;
+        truth.time_s.push_back(t);
+        truth.position_rad.data.push_back(q(t, 0));
+        truth.velocity_rad_s.data.push_back(q(t, 1));
+        truth.acceleration_rad_s2.data.push_back(q(t, 2));
+    }
+    const double delay = 0.0123;
+    const std::vector<double> times = testing::sample_times(1000.0, end_s);
+    const KinematicSeries estimates = synthetic_estimates(
+        times, 1, [&](std::size_t, std::size_t, double t) { return q(t - delay, 1); },
+        [&](std::size_t, std::size_t, double t) { return q(t - delay, 2); });
+    const auto scores = score_estimates(truth, estimates, {});
+    EXPECT_NEAR(scores[0].vel_delay_s, delay, 1e-8);
+
+    // The correlation peak over the same window (estimates at 0.5 s .. end - 0.05 s).
+    const TruthInterpolator interpolator(truth);
+    double peak_tau = 0.0, peak = -INFINITY;
+    for (double tau = 0.0; tau <= 0.03; tau += 1e-4) {
+        double c = 0.0;
+        for (std::size_t k = 0; k < times.size(); ++k)
+            if (times[k] >= 0.5 - 1e-12 && times[k] <= end_s - 0.05 + 1e-12)
+                c += estimates.velocity_rad_s.data[k] * interpolator.value(0, times[k] - tau, 1);
+        if (c > peak) peak = c, peak_tau = tau;
+    }
+    EXPECT_GT(std::abs(peak_tau - delay), 1e-3) << "correlation peak at " << peak_tau;
+}
+
 TEST_F(DelayCase, ADelayBeyondTheRangeStopsAtItsEnd) {
     const auto scores =
         score_estimates(truth, delayed(sines, testing::sample_times(100.0, end_s), 0.6), {});
@@ -201,8 +248,9 @@ TEST_F(DelayCase, ASearchRangeLongerThanTheSignalGivesNoDelay) {
     EXPECT_GT(scores[0].vel_rmse, 0.0);  // the other metrics are still there
 
     options.delay_search_max_s = -1.0;  // min > max
-    EXPECT_THROW(score_estimates(truth, delayed(sines, testing::sample_times(100.0, end_s), 0.0), options),
-                 ScoringError);
+    EXPECT_THROW(
+        score_estimates(truth, delayed(sines, testing::sample_times(100.0, end_s), 0.0), options),
+        ScoringError);
 }
 
 }  // namespace

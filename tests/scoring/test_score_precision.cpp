@@ -28,8 +28,12 @@ TEST_F(PrecisionCase, KnownAdditiveNoiseGivesItsRmseAndMaximum) {
     for (double& n : a_noise) n = 3.0 * random.uniform_symmetric();
     const KinematicSeries estimates = synthetic_estimates(
         times, 6,
-        [&](std::size_t j, std::size_t k, double t) { return sines[j].at(t, 1) + v_noise[k * 6 + j]; },
-        [&](std::size_t j, std::size_t k, double t) { return sines[j].at(t, 2) + a_noise[k * 6 + j]; });
+        [&](std::size_t j, std::size_t k, double t) {
+            return sines[j].at(t, 1) + v_noise[k * 6 + j];
+        },
+        [&](std::size_t j, std::size_t k, double t) {
+            return sines[j].at(t, 2) + a_noise[k * 6 + j];
+        });
     const auto scores = score_estimates(truth, estimates, {});
     ASSERT_EQ(scores.size(), 6u);
     for (std::size_t j = 0; j < 6; ++j) {
@@ -59,7 +63,8 @@ TEST_F(PrecisionCase, KnownAdditiveNoiseGivesItsRmseAndMaximum) {
 TEST_F(PrecisionCase, PerfectEstimatesScoreZeroOnAndBetweenReportTimes) {
     std::vector<double> jittered;
     PortableRandom random(2, 0);
-    for (int k = 1; k < 3000; ++k) jittered.push_back(k / 500.0 + 9e-4 * random.uniform_symmetric());
+    for (int k = 1; k < 3000; ++k)
+        jittered.push_back(k / 500.0 + 9e-4 * random.uniform_symmetric());
     for (const auto& at : {times, jittered}) {
         const KinematicSeries estimates = synthetic_estimates(
             at, 6, [&](std::size_t j, std::size_t, double t) { return sines[j].at(t, 1); },
@@ -129,8 +134,9 @@ TEST_F(PrecisionCase, ATruthAtRestHasNoNormalizedError) {
 
 TEST_F(PrecisionCase, RefusesEstimatesItCannotScore) {
     const auto make = [&](const std::vector<double>& at, std::size_t joints) {
-        return synthetic_estimates(at, joints, [](std::size_t, std::size_t, double) { return 0.0; },
-                                   [](std::size_t, std::size_t, double) { return 0.0; });
+        return synthetic_estimates(
+            at, joints, [](std::size_t, std::size_t, double) { return 0.0; },
+            [](std::size_t, std::size_t, double) { return 0.0; });
     };
     EXPECT_THROW(score_estimates(truth, make(times, 5), {}), ScoringError);
     EXPECT_THROW(score_estimates(truth, make({0.1, 0.3, 0.2}, 6), {}), ScoringError);

@@ -29,10 +29,10 @@ struct Sine {
         const double scale = amplitude_rad * std::pow(w, derivative_order);
         double value = 0.0;
         switch (derivative_order % 4) {
-        case 0: value = scale * std::sin(x); break;
-        case 1: value = scale * std::cos(x); break;
-        case 2: value = -scale * std::sin(x); break;
-        default: value = -scale * std::cos(x); break;
+            case 0: value = scale * std::sin(x); break;
+            case 1: value = scale * std::cos(x); break;
+            case 2: value = -scale * std::sin(x); break;
+            default: value = -scale * std::cos(x); break;
         }
         return derivative_order == 0 ? value + offset_rad : value;
     }
@@ -60,8 +60,8 @@ inline KinematicSeries sine_truth(const std::vector<Sine>& joints, double rate_h
 
 // Six joints with different amplitudes, frequencies and phases.
 inline std::vector<Sine> six_sines() {
-    return {{1.0, 1.0, 0.0, 0.0},  {0.5, 0.7, 0.3, 0.2},  {0.8, 0.4, 1.1, -0.5},
-            {1.2, 1.3, 2.0, 1.0},  {0.3, 0.9, -0.7, 0.0}, {0.6, 0.5, 0.4, -1.5}};
+    return {{1.0, 1.0, 0.0, 0.0}, {0.5, 0.7, 0.3, 0.2},  {0.8, 0.4, 1.1, -0.5},
+            {1.2, 1.3, 2.0, 1.0}, {0.3, 0.9, -0.7, 0.0}, {0.6, 0.5, 0.4, -1.5}};
 }
 
 // The log as bytes: times, positions and missed counts, for same-bytes comparisons.

@@ -116,8 +116,7 @@ TEST(MeasureNoise, NoiseComesBeforeQuantizationSoValuesStayOnTheGrid) {
         for (std::size_t j = 0; j < 6; ++j) {
             const double value = log.position_rad.at(k, j);
             expect_on_grid(value, 1e-3);
-            const double truth_on_grid =
-                1e-3 * std::round(truth.position_rad.at(k * 10, j) / 1e-3);
+            const double truth_on_grid = 1e-3 * std::round(truth.position_rad.at(k * 10, j) / 1e-3);
             distinct_from_truth_grid += value != truth_on_grid;
             ASSERT_LE(std::abs(value - truth.position_rad.at(k * 10, j)), 0.026 + 0.5e-3 + 1e-12);
         }

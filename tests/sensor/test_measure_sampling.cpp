@@ -51,7 +51,8 @@ TEST(MeasureSampling, ARateThatDoesNotDivideTheTruthRateIsAnErrorUnlessInterpola
     double max_error = 0.0;
     for (std::size_t k = 0; k < log.sample_count(); ++k) {
         EXPECT_EQ(log.time_s[k], static_cast<double>(k) / 3000.0);
-        max_error = std::max(max_error, std::abs(log.position_rad.at(k, 0) - sine.at(log.time_s[k])));
+        max_error =
+            std::max(max_error, std::abs(log.position_rad.at(k, 0) - sine.at(log.time_s[k])));
     }
     EXPECT_LT(max_error, 1e-12);
 }

@@ -20,11 +20,18 @@ TEST(PortableRandom, EngineIsTheStandardsMersenneTwister) {
 }
 
 TEST(PortableRandom, LogarithmAgreesWithTheLibraryToAnUlpOrTwo) {
-    std::vector<double> xs = {1.0, 2.0, 0.5, 0.7071067811865476, 1.4142135623730951,
+    std::vector<double> xs = {1.0,
+                              2.0,
+                              0.5,
+                              0.7071067811865476,
+                              1.4142135623730951,
                               std::numeric_limits<double>::min(),
                               std::numeric_limits<double>::denorm_min(),
-                              std::numeric_limits<double>::max(), 1e-300, 1e300,
-                              1.0 + 1e-15, 1.0 - 1e-16};
+                              std::numeric_limits<double>::max(),
+                              1e-300,
+                              1e300,
+                              1.0 + 1e-15,
+                              1.0 - 1e-16};
     PortableRandom random(3, 0);
     for (int i = 0; i < 100000; ++i) xs.push_back(random.uniform01() + 0x1.0p-60);
     for (int i = 0; i < 1000; ++i) xs.push_back(std::ldexp(1.0 + random.uniform01(), i - 500));
@@ -83,7 +90,8 @@ TEST(PortableRandom, NormalHasZeroMeanUnitVarianceAndGaussianTails) {
 TEST(PortableRandom, StreamsAreDistinctAndSeedsReproduce) {
     std::set<std::uint64_t> seeds;
     for (std::uint64_t seed = 0; seed < 100; ++seed)
-        for (std::uint64_t stream = 0; stream < 40; ++stream) seeds.insert(stream_seed(seed, stream));
+        for (std::uint64_t stream = 0; stream < 40; ++stream)
+            seeds.insert(stream_seed(seed, stream));
     EXPECT_EQ(seeds.size(), 4000u);
 
     PortableRandom a(9, 2), b(9, 2), c(9, 3), d(10, 2);

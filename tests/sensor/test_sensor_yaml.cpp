@@ -69,8 +69,9 @@ TEST(SensorYaml, DefaultsAndShortForms) {
     EXPECT_EQ(none.noise, NoiseKind::none);
     EXPECT_TRUE(none.quantization_step_rad.empty());
 
-    const SensorModel gauss = parse("{noise: {kind: gaussian, sigma_rad: 0.01}, "
-                                    "quantization: {step_rad: 1.0e-4}, drops: {probability: 0.1}}");
+    const SensorModel gauss = parse(
+        "{noise: {kind: gaussian, sigma_rad: 0.01}, "
+        "quantization: {step_rad: 1.0e-4}, drops: {probability: 0.1}}");
     EXPECT_EQ(gauss.noise, NoiseKind::gaussian);
     EXPECT_EQ(gauss.noise_sigma_rad, 0.01);
     EXPECT_NEAR(*gauss.declared_noise_bound_rad(), 0.03, 1e-17);
@@ -126,8 +127,9 @@ TEST(SensorYaml, WrongValuesSayWhatWasExpected) {
 }
 
 TEST(SensorYaml, ValuesTheFileCannotCheckAreCheckedAgainstTheRun) {
-    SensorModel sensor = parse("{name: j, timestamp_jitter_s: 0.004, "
-                               "quantization: {step_rad: [1.0e-4, 1.0e-4]}}");
+    SensorModel sensor = parse(
+        "{name: j, timestamp_jitter_s: 0.004, "
+        "quantization: {step_rad: [1.0e-4, 1.0e-4]}}");
     EXPECT_NO_THROW(validate_sensor_model(sensor, 2, 100.0));
     EXPECT_THROW(validate_sensor_model(sensor, 6, 100.0), SensorModelError);
     EXPECT_THROW(validate_sensor_model(sensor, 2, 200.0), SensorModelError);
