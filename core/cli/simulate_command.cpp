@@ -42,6 +42,8 @@ int run_simulate(const SimulateOptions& o) {
     for (const auto& file : o.scenarios) {
         try {
             const Scenario scenario = load_scenario(file);
+            for (const ScenarioMilestone& m : scenario.milestones)
+                spdlog::debug("{}: {} at t = {:.3f} s", scenario.name, m.name, m.time_s);
             const SimulationResult result = simulate_scenario(scenario, o.rate_hz);
             spdlog::info("simulated {}: {:.3f} s at {} Hz in {:.2f} s ({:.1f}x real time), {} reports, "
                          "max tracking error {:.3g} rad",
