@@ -51,9 +51,12 @@ endif()
 
 # SDK package: `find_package(estbench)` gives estbench::sdk and estbench_add_plugin().
 include(CMakePackageConfigHelpers)
+# It also tells a plugin project where the installed plugins and the estbench binary are.
+set(ESTBENCH_INSTALL_EXECUTABLE ${CMAKE_INSTALL_BINDIR}/estbench)
 configure_package_config_file(cmake/estbenchConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/estbenchConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/estbench)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/estbench
+  PATH_VARS ESTBENCH_INSTALL_PLUGIN_DIR ESTBENCH_INSTALL_EXECUTABLE)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/estbenchConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(EXPORT estbenchTargets NAMESPACE estbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/estbench)
