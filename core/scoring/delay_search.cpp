@@ -100,44 +100,78 @@ std::vector<double> coarse_minima(const ScoringTruth& truth, const EstimateInsta
 }
 
 // The root of f' for every series at once, one sweep per iteration for all series still
-// moving. Each series keeps a bracket, [start - bracket_s, start + bracket_s] within the search
-// range at first, narrowed by the sign of f' at each evaluated shift. Until f' has been seen
-// with both signs the step is Gauss-Newton (-f'/f''); then it is regula falsi on the bracket's
-// ends with the Illinois modification (an end kept twice has its f' halved), which converges
-// superlinearly on a smooth f' and still closes in on a kink; a step leaving the bracket is
-// replaced by bisection.
+// moving. Each series keeps a bracket that starts as [start - width, start + width] within the
+// search range and is narrowed by the sign of f' at each evaluated shift. Until f' has been
+// seen with both signs, the step is Gauss-Newton (-f'/f''), which may carry the bracket beyond
+// its start (without a curvature, the step goes to the bracket's far end, and if f' keeps its
+// sign there the bracket moves on by its width): a walk downhill that ends at a local minimum
+// or at the end of the search range.
+// Once both signs are known the step is regula falsi on the bracket's ends with the Illinois
+// modification (an end kept twice has its f' halved), which converges superlinearly on a smooth
+// f' and still closes in on a kink; a step leaving the bracket is replaced by bisection.
 struct Refined {
     std::vector<double> tau_s;
     std::vector<double> mean_squared;
     int sweeps = 0;
 };
 
-struct RootBracket {
-    double lo = 0.0, hi = 0.0;
-    double slope_lo = not_found, slope_hi = not_found;  // f' at the ends, once evaluated
-    int last_side = 0;                                  // -1: lo moved last, +1: hi moved last
+class RootBracket {
+public:
+    RootBracket() = default;
+    RootBracket(double start_s, double width_s, double min_s, double max_s)
+        : lo_(std::max(min_s, start_s - width_s)),
+          hi_(std::min(max_s, start_s + width_s)),
+          width_s_(width_s),
+          min_s_(min_s),
+          max_s_(max_s) {}
 
-    // Takes in f' at tau; returns the next shift to evaluate.
+    double width_s() const { return hi_ - lo_; }
+
+    // Takes in f at tau; returns the next shift to evaluate, or NaN when the minimum is at an
+    // end of the search range.
     double next(double tau, const ShiftedError& at) {
-        if (at.slope > 0.0) {
-            hi = tau;
-            slope_hi = at.slope;
-            if (last_side == 1 && std::isfinite(slope_lo)) slope_lo *= 0.5;
-            last_side = 1;
+        const bool rising = at.slope > 0.0;  // the minimum lies below tau
+        if (rising) {
+            hi_ = tau;
+            slope_hi_ = at.slope;
+            if (last_side_ == 1 && std::isfinite(slope_lo_)) slope_lo_ *= 0.5;
+            last_side_ = 1;
+            if (!std::isfinite(slope_lo_) && lo_ >= hi_) {  // reached the far end: move on
+                if (hi_ <= min_s_) return not_found;
+                lo_ = std::max(min_s_, hi_ - width_s_);
+            }
         } else {
-            lo = tau;
-            slope_lo = at.slope;
-            if (last_side == -1 && std::isfinite(slope_hi)) slope_hi *= 0.5;
-            last_side = -1;
+            lo_ = tau;
+            slope_lo_ = at.slope;
+            if (last_side_ == -1 && std::isfinite(slope_hi_)) slope_hi_ *= 0.5;
+            last_side_ = -1;
+            if (!std::isfinite(slope_hi_) && hi_ <= lo_) {
+                if (lo_ >= max_s_) return not_found;
+                hi_ = std::min(max_s_, lo_ + width_s_);
+            }
         }
-        double step_to = not_found;
-        if (std::isfinite(slope_lo) && std::isfinite(slope_hi) && slope_hi > slope_lo)
-            step_to = lo - slope_lo * (hi - lo) / (slope_hi - slope_lo);
-        else if (at.curvature > 0.0)
-            step_to = tau - at.slope / at.curvature;
-        if (!(step_to > lo && step_to < hi)) step_to = 0.5 * (lo + hi);
-        return step_to;
+        if (std::isfinite(slope_lo_) && std::isfinite(slope_hi_)) {
+            const double falsi = lo_ - slope_lo_ * (hi_ - lo_) / (slope_hi_ - slope_lo_);
+            return falsi > lo_ && falsi < hi_ ? falsi : 0.5 * (lo_ + hi_);
+        }
+        // One-sided: the Gauss-Newton step, which may go past the unexplored end (the bracket
+        // then reaches that far), or to that end when there is no usable curvature.
+        const double newton = at.curvature > 0.0 ? tau - at.slope / at.curvature : not_found;
+        if (rising) {
+            if (!(newton < hi_)) return lo_;
+            lo_ = std::min(lo_, std::max(min_s_, newton));
+            return std::max(min_s_, newton);
+        }
+        if (!(newton > lo_)) return hi_;
+        hi_ = std::max(hi_, std::min(max_s_, newton));
+        return std::min(max_s_, newton);
     }
+
+private:
+    double lo_ = 0.0, hi_ = 0.0;
+    double width_s_ = 0.0, min_s_ = 0.0, max_s_ = 0.0;
+    double slope_lo_ = not_found, slope_hi_ = not_found;  // f' at the ends, once evaluated
+    int last_side_ = 0;  // -1: lo moved last, +1: hi moved last
 };
 
 Refined refine_together(const ScoringTruth& truth, const EstimateInstants& instants,
@@ -152,8 +186,7 @@ Refined refine_together(const ScoringTruth& truth, const EstimateInstants& insta
     std::vector<std::size_t> moving;
     for (std::size_t n = 0; n < count; ++n) {
         if (!std::isfinite(start_s[n])) continue;
-        brackets[n].lo = std::max(options.min_s, start_s[n] - bracket_s);
-        brackets[n].hi = std::min(options.max_s, start_s[n] + bracket_s);
+        brackets[n] = RootBracket(start_s[n], bracket_s, options.min_s, options.max_s);
         moving.push_back(n);
     }
     std::vector<ShiftedSeries> batch;
@@ -181,10 +214,17 @@ Refined refine_together(const ScoringTruth& truth, const EstimateInstants& insta
     for (int iteration = 0; iteration < options.max_iterations && !moving.empty(); ++iteration) {
         std::vector<std::size_t> still;
         for (std::size_t n : moving) {
-            if (!(at[n].slope != 0.0) || std::isnan(at[n].slope)) continue;  // a minimum, or NaN
-            const double next = brackets[n].next(tau[n], at[n]);
+            const ShiftedError& e = at[n];
+            if (!(e.slope != 0.0) || std::isnan(e.slope)) continue;  // a minimum, or NaN
+            // Converged when the best a step can still gain, f'^2 / 2f'', is a negligible part
+            // of f: below it f' is as much the truth's rounding as the estimate's error.
+            if (e.curvature > 0.0 &&
+                e.slope * e.slope / (2.0 * e.curvature) <= options.relative_tolerance * e.mean_squared)
+                continue;
+            const double next = brackets[n].next(tau[n], e);
+            if (!std::isfinite(next)) continue;  // the minimum is at an end of the range
             if (std::abs(next - tau[n]) <= options.tolerance_s) continue;
-            if (brackets[n].hi - brackets[n].lo <= options.tolerance_s) continue;
+            if (brackets[n].width_s() <= options.tolerance_s) continue;
             tau[n] = next;
             still.push_back(n);
         }
@@ -226,9 +266,8 @@ std::vector<DelayEstimate> find_delays(const ScoringTruth& truth, const Estimate
     const EstimateInstants subset = thinned(instants, stride);
     const std::vector<double> coarse = coarse_minima(truth, subset, series, stride, grid);
     // A subset of half or a third of the estimates saves less than its own sweeps cost.
-    // Brackets of a few coarse steps: room for a coarse minimum that the subset's noise put a
-    // step or two off, while staying inside the basin of any motion slower than ~15 Hz.
-    const double bracket_s = 4.0 * grid.step_s;
+    // Brackets of two coarse steps either side; they move on when the minimum lies beyond.
+    const double bracket_s = 2.0 * grid.step_s;
     const Refined on_subset =
         stride >= 4 ? refine_together(truth, subset, series, stride, coarse, bracket_s, options)
                     : Refined{coarse, {}, 0};

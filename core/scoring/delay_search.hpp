@@ -11,7 +11,8 @@
 //     until f' has changed sign, then Illinois regula falsi on the bracket (bisection when a
 //     step leaves it).
 //  3. Full refinement: the same iterations on every estimate, from the subset's minimum, within
-//     four coarse steps of it, until a step is below tolerance_s (typically three sweeps).
+//     four coarse steps of it, until a step is below tolerance_s or could lower f by less than
+//     relative_tolerance of it (typically two or three sweeps).
 // Every series (joint x quantity) is refined in the same sweeps, each at its own shift.
 // See docs/metrics.md (Delay).
 #pragma once
@@ -37,6 +38,9 @@ struct DelaySearchOptions {
     // Below ~1e-7 s, f(tau) of accelerations carries the truth's own rounding (amplified by the
     // interpolant's derivatives); 1e-8 s is 1/10000 of a 10 kHz sample period.
     double tolerance_s = 1e-8;
+    // And stop when a further step could lower f by less than this share of f (the jitter by
+    // half of it): the delay is then within ~1e-5 sqrt(n) of its own statistical error.
+    double relative_tolerance = 1e-10;
     int max_iterations = 40;
 };
 
