@@ -171,7 +171,7 @@ private:
     double lo_ = 0.0, hi_ = 0.0;
     double width_s_ = 0.0, min_s_ = 0.0, max_s_ = 0.0;
     double slope_lo_ = not_found, slope_hi_ = not_found;  // f' at the ends, once evaluated
-    int last_side_ = 0;  // -1: lo moved last, +1: hi moved last
+    int last_side_ = 0;                                   // -1: lo moved last, +1: hi moved last
 };
 
 Refined refine_together(const ScoringTruth& truth, const EstimateInstants& instants,
@@ -218,8 +218,8 @@ Refined refine_together(const ScoringTruth& truth, const EstimateInstants& insta
             if (!(e.slope != 0.0) || std::isnan(e.slope)) continue;  // a minimum, or NaN
             // Converged when the best a step can still gain, f'^2 / 2f'', is a negligible part
             // of f: below it f' is as much the truth's rounding as the estimate's error.
-            if (e.curvature > 0.0 &&
-                e.slope * e.slope / (2.0 * e.curvature) <= options.relative_tolerance * e.mean_squared)
+            if (e.curvature > 0.0 && e.slope * e.slope / (2.0 * e.curvature) <=
+                                         options.relative_tolerance * e.mean_squared)
                 continue;
             const double next = brackets[n].next(tau[n], e);
             if (!std::isfinite(next)) continue;  // the minimum is at an end of the range

@@ -15,9 +15,10 @@ struct Sums {
     double curvature = 0.0;
 };
 
+// Inlined by force: it is the inner loop's body, and GCC 12 keeps it a call otherwise.
 template <bool WithDerivatives>
-void add(Sums& sums, double estimate, const IntervalData& data, const HermiteWeights& w0,
-         const HermiteWeights& w1) {
+[[gnu::always_inline]] inline void add(Sums& sums, double estimate, const IntervalData& data,
+                                       const HermiteWeights& w0, const HermiteWeights& w1) {
     const double error = estimate - data.apply(w0);
     sums.squared += error * error;
     if constexpr (WithDerivatives) {
