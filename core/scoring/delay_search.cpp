@@ -255,7 +255,8 @@ std::vector<DelayEstimate> find_delays(const ScoringTruth& truth, const Estimate
         std::vector<ShiftedError> errors(series.size());
         shifted_errors(truth, instants, batch, false, errors);
         for (std::size_t n = 0; n < series.size(); ++n)
-            results[n] = {options.min_s, std::sqrt(errors[n].mean_squared), 1};
+            results[n] = {std::isnan(errors[n].mean_squared) ? not_found : options.min_s,
+                          std::sqrt(errors[n].mean_squared), 1};
         return results;
     }
 
@@ -273,8 +274,11 @@ std::vector<DelayEstimate> find_delays(const ScoringTruth& truth, const Estimate
                     : Refined{coarse, {}, 0};
     const Refined on_all =
         refine_together(truth, instants, series, 1, on_subset.tau_s, bracket_s, options);
-    for (std::size_t n = 0; n < series.size(); ++n)
-        results[n] = {on_all.tau_s[n], std::sqrt(on_all.mean_squared[n]), on_all.sweeps};
+    for (std::size_t n = 0; n < series.size(); ++n) {
+        const double mean_squared = on_all.mean_squared[n];  // NaN if an estimate is NaN
+        results[n] = {std::isnan(mean_squared) ? not_found : on_all.tau_s[n],
+                      std::sqrt(mean_squared), on_all.sweeps};
+    }
     return results;
 }
 

@@ -132,6 +132,20 @@ TEST_F(PrecisionCase, ATruthAtRestHasNoNormalizedError) {
     EXPECT_TRUE(std::isnan(scores[0].vel_nrmse));
 }
 
+TEST_F(PrecisionCase, ANonFiniteEstimateMakesItsJointsMetricsNaN) {
+    KinematicSeries estimates = synthetic_estimates(
+        times, 6, [&](std::size_t j, std::size_t, double t) { return sines[j].at(t, 1); },
+        [&](std::size_t j, std::size_t, double t) { return sines[j].at(t, 2); });
+    estimates.velocity_rad_s.data[1000 * 6 + 2] = std::nan("");  // t = 2 s, in the delay window
+    const auto scores = score_estimates(truth, estimates, {});
+    EXPECT_TRUE(std::isnan(scores[2].vel_rmse));
+    EXPECT_TRUE(std::isnan(scores[2].vel_max_abs));
+    EXPECT_TRUE(std::isnan(scores[2].vel_delay_s));
+    EXPECT_TRUE(std::isnan(scores[2].vel_jitter));
+    EXPECT_LT(scores[2].acc_rmse, 1e-5);  // the joint's other quantity is unaffected
+    EXPECT_LT(scores[1].vel_rmse, 1e-10);  // and so are the other joints
+}
+
 TEST_F(PrecisionCase, RefusesEstimatesItCannotScore) {
     const auto make = [&](const std::vector<double>& at, std::size_t joints) {
         return synthetic_estimates(
