@@ -73,6 +73,27 @@ TEST_F(DelayCase, ShiftedEstimatesBetweenReportTimesAreScoredByInterpolation) {
     }
 }
 
+TEST_F(DelayCase, ATruthReportedAtUnevenTimesIsInterpolatedToo) {
+    // Report times 1e-4 s apart +- 3e-5 s: no arithmetic location, binary search instead.
+    KinematicSeries uneven;
+    uneven.position_rad.joint_count = uneven.velocity_rad_s.joint_count =
+        uneven.acceleration_rad_s2.joint_count = 1;
+    PortableRandom random(12, 0);
+    for (int i = 0; i <= 105500; ++i) {
+        const double t = i == 0 || i == 105500 ? i / 10000.0
+                                               : i / 10000.0 + 3e-5 * random.uniform_symmetric();
+        uneven.time_s.push_back(t);
+        uneven.position_rad.data.push_back(sines[0].at(t, 0));
+        uneven.velocity_rad_s.data.push_back(sines[0].at(t, 1));
+        uneven.acceleration_rad_s2.data.push_back(sines[0].at(t, 2));
+    }
+    const auto scores = score_estimates(
+        uneven, delayed({sines[0]}, testing::sample_times(1000.0, end_s), 0.0123), {});
+    EXPECT_NEAR(scores[0].vel_delay_s, 0.0123, 1e-8);
+    EXPECT_NEAR(scores[0].acc_delay_s, 0.0123, 1e-8);
+    EXPECT_LT(scores[0].vel_rmse, 0.5);
+}
+
 TEST_F(DelayCase, NoiseLeavesTheDelayAndShowsAsJitter) {
     const double sigma = 0.05;
     const auto scores = score_estimates(
