@@ -3,7 +3,8 @@
 #
 #   scripts/benchmark.sh [-o OUT_DIR] [NAME...] [-- BENCHMARK_FLAGS...]
 #
-# NAME: benchmark executables to build and run (e.g. estimator_benchmarks); default: build
+# NAME: benchmark executables to build and run (e.g. estimator_benchmarks,
+# simulation_benchmarks); default: build
 # everything and run every executable in <build>/bin/benchmarks. Results: OUT_DIR/NAME.json
 # (default OUT_DIR: <build>/benchmarks). Flags after -- go to every benchmark, e.g.
 # -- --benchmark_repetitions=5 --benchmark_filter=kalman. The build folder is ./build, or

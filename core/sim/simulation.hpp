@@ -38,7 +38,7 @@ struct PayloadEvent {
 enum class IntegratorKind { cpodes_bdf, runge_kutta_merson };
 
 // How u-dot is obtained at report times that fall inside an integrator step (q and u there are
-// always the cubic Hermite dense output Simbody itself uses):
+// always the cubic Hermite interpolant of the step's ends):
 //   realized:     Simbody realizes the interpolated state to Stage::Acceleration, one realize
 //                 (~15-25 us with Debian's Simbody) per report; exact for that state.
 //   interpolated: u-dot is realized at every step end only (the integrator needs it there
@@ -70,8 +70,9 @@ struct SimulationOptions {
     double friction_compensation = 0.8;
     // true: every report time is also an integrator step end (no interpolation; slower, since
     // steps can be no longer than the report period). false: the integrator takes its own
-    // steps and reports are its cubic Hermite dense output (the interpolation Simbody uses),
-    // with u-dot realized from the interpolated state.
+    // steps and q, u at reports inside a step are the cubic Hermite interpolant of the step's
+    // ends (Simbody's own dense output for its Runge-Kutta integrators); see
+    // AccelerationReports for u-dot there.
     bool report_at_step_ends = false;
     bool record_energy = false;  // fill SimulationResult::mechanical_energy_j
 };

@@ -75,16 +75,17 @@ INSTANTIATE_TEST_SUITE_P(
     Integrators, TruthAcceleration,
     ::testing::Values(Case{"runge_kutta_merson", IntegratorKind::runge_kutta_merson, false, 1000.0, 2.0, 0.0},
                       Case{"cpodes_bdf", IntegratorKind::cpodes_bdf, false, 1000.0, 2.0, 0.0},
-                      Case{"runge_kutta_merson_friction_10kHz", IntegratorKind::runge_kutta_merson, true, 10000.0, 1.0,
-                           0.02}),
+                      Case{"cpodes_bdf_friction_10kHz", IntegratorKind::cpodes_bdf, true, 10000.0, 1.0, 0.02}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // Dense reports (the default) interpolate q and u inside integrator steps and realize u-dot
 // there; they must agree with reports at step ends to the integrator's accuracy.
-TEST(TruthAcceleration, DenseReportsMatchStepEndReports) {
+class DenseReports : public ::testing::TestWithParam<IntegratorKind> {};
+
+TEST_P(DenseReports, MatchStepEndReports) {
     const RobotDescription robot = testing::load_jaco();
     const auto reference = swing(robot);
-    const SimulationOptions at_step_ends = options_for({"", IntegratorKind::runge_kutta_merson, true, 1000.0, 2.0, 0.0});
+    const SimulationOptions at_step_ends = options_for({"", GetParam(), true, 1000.0, 2.0, 0.0});
     SimulationOptions dense = at_step_ends;
     dense.report_at_step_ends = false;
     const SimulationResult a = simulate(robot, reference, at_step_ends);
@@ -96,14 +97,21 @@ TEST(TruthAcceleration, DenseReportsMatchStepEndReports) {
         du = std::max(du, std::abs(a.truth.velocity_rad_s.data[i] - b.truth.velocity_rad_s.data[i]));
         da = std::max(da, std::abs(a.truth.acceleration_rad_s2.data[i] - b.truth.acceleration_rad_s2.data[i]));
     }
-    std::printf("[ figure ] dense vs step-end reports differ by q %.3g rad, u %.3g rad/s, udot %.3g rad/s^2\n", dq, du,
-                da);
+    std::printf("[ figure ] dense vs step-end reports differ by q %.3g rad, u %.3g rad/s, udot %.3g rad/s^2 "
+                "(%ld vs %ld steps)\n",
+                dq, du, da, b.integrator_steps, a.integrator_steps);
     EXPECT_LT(dq, 1e-8);
     EXPECT_LT(du, 1e-7);
     EXPECT_LT(da, 1e-5);
     for (std::size_t k = 0; k < b.truth.sample_count(); ++k) EXPECT_EQ(b.truth.time_s[k], double(k) / 1000.0);
 }
 
+INSTANTIATE_TEST_SUITE_P(Integrators, DenseReports,
+                         ::testing::Values(IntegratorKind::cpodes_bdf, IntegratorKind::runge_kutta_merson),
+                         [](const auto& info) {
+                             return std::string(info.param == IntegratorKind::cpodes_bdf ? "cpodes_bdf"
+                                                                                         : "runge_kutta_merson");
+                         });
 
 // AccelerationReports::interpolated: the same steps, the same q and u, and u-dot within a
 // stated bound of the realized one (largest where a minimum-jerk segment starts or ends, whose
