@@ -13,6 +13,7 @@
 #include "sim/plant.hpp"
 #include "sim/truth_recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -70,11 +71,16 @@ void check_options(const RobotDescription& robot, const ReferenceTrajectory& ref
 SimulationResult simulate(const RobotDescription& robot, const ReferenceTrajectory& reference,
                           const SimulationOptions& options) {
     const auto wall_start = std::chrono::steady_clock::now();
-    const double duration_s = options.duration_s > 0.0 ? options.duration_s : reference.duration_s();
-    check_options(robot, reference, options, duration_s);
+    const double requested_s = options.duration_s > 0.0 ? options.duration_s : reference.duration_s();
+    check_options(robot, reference, options, requested_s);
     const std::size_t n = robot.joint_count();
     const double rate_hz = options.report_rate_hz;
-    const auto report_count = std::size_t(std::floor(duration_s * rate_hz * (1.0 + 1e-12))) + 1;
+    // Reports k / rate for k = 0 .. last; a duration that is a whole number of report periods
+    // up to rounding (a sum of segment durations, say) keeps its last report, and the
+    // integration runs to that report's time.
+    const auto last_report = std::size_t(std::floor(requested_s * rate_hz + 1e-6));
+    const std::size_t report_count = last_report + 1;
+    const double duration_s = std::max(requested_s, double(last_report) / rate_hz);
 
     // Plants: [0] the bare arm, [1] the arm holding the payload. The controller's model is the
     // bare arm, so with the payload it uses a separate copy of that model.

@@ -105,5 +105,17 @@ TEST(SimulationOptions, ZeroDurationMeansTheReferences) {
     EXPECT_EQ(simulate(robot, hold, options).truth.time_s.back(), 0.1);
 }
 
+TEST(SimulationOptions, DurationRoundedBelowAReportTimeKeepsThatReport) {
+    const RobotDescription robot = testing::load_jaco();
+    const testing::HoldTrajectory hold(robot.home_q_rad, 1.0);
+    SimulationOptions options;
+    options.report_rate_hz = 10.0;
+    options.duration_s = 0.7 - 0.4;  // 0.29999999999999993, as a sum of segment times can be
+    const SimulationResult result = simulate(robot, hold, options);
+    ASSERT_EQ(result.truth.sample_count(), 4u);
+    EXPECT_EQ(result.truth.time_s.back(), 3.0 / 10.0);
+    for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(result.truth.position_rad.at(3, j), robot.home_q_rad[j], 1e-9);
+}
+
 }  // namespace
 }  // namespace estbench
