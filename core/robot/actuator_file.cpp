@@ -106,6 +106,7 @@ ActuatorFile read_actuator_file(const std::filesystem::path& path) {
         const YAML::Node& value = entry.second;
         if (key == "robot") {
             file.robot_name = read_string(path, value, key);
+            file.robot_line = entry.first.Mark().line + 1;
         } else if (key == "end_effector_link") {
             file.end_effector_link = read_string(path, value, key);
             file.end_effector_line = entry.first.Mark().line + 1;

@@ -22,6 +22,7 @@ struct ActuatorSpec {
 struct ActuatorFile {
     std::filesystem::path path;
     std::optional<std::string> robot_name;
+    int robot_line = 0;
     std::string end_effector_link;
     int end_effector_line = 0;
     std::vector<double> home_q_rad;

@@ -69,7 +69,7 @@ RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
     const UrdfTree tree = robot_detail::read_urdf_tree(urdf_file);
 
     if (side.robot_name && *side.robot_name != tree.robot_name)
-        fail(side_file, 0,
+        fail(side_file, side.robot_line,
              "key 'robot': '" + *side.robot_name + "' does not match the robot name '" +
                  tree.robot_name + "' in " + urdf_file.string());
     if (std::none_of(tree.links.begin(), tree.links.end(),

@@ -183,7 +183,7 @@ TEST(RobotDescription, MalformedSideFileNamesFileLineAndKey) {
     expect_error(two_link_urdf, replace(two_link_side, "  shoulder:", "  wrist:"),
                  {"robot.yaml", "missing key 'joints.shoulder'"});
     expect_error(two_link_urdf, replace(two_link_side, "robot: two_link", "robot: other"),
-                 {"robot.yaml", "key 'robot'", "two_link"});
+                 {"robot.yaml:1:", "key 'robot'", "two_link"});
     expect_error(two_link_urdf, "joints: [", {"robot.yaml:", "not valid YAML"});
     expect_error(two_link_urdf, replace(two_link_side, "robot: two_link\n", "robot: two_link\nrobot: two_link\n"),
                  {"robot.yaml:2:", "duplicate key 'robot'"});
