@@ -16,4 +16,5 @@ target_link_libraries(estbench_scenario
   PUBLIC estbench_trajectory estbench_series estbench_robot estbench_sim estbench_sensor yaml-cpp
   PRIVATE estbench_hashing)
 target_compile_features(estbench_scenario PUBLIC cxx_std_20)
+target_compile_options(estbench_scenario PRIVATE -Wall -Wextra -Wpedantic)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_scenario)

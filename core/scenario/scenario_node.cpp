@@ -38,8 +38,9 @@ ScenarioNode ScenarioNode::root(std::filesystem::path file, YAML::Node node) {
 
 std::string ScenarioNode::where() const {
     std::string text = file_.string();
-    if (line_ > 0) text += ":" + std::to_string(line_);
-    return text + ": " + (key_.empty() ? std::string("(top level)") : key_);
+    if (line_ > 0) text.append(":").append(std::to_string(line_));
+    text.append(": ").append(key_.empty() ? std::string("(top level)") : key_);
+    return text;
 }
 
 void ScenarioNode::fail(const std::string& what) const { throw ScenarioError(where() + ": " + what); }

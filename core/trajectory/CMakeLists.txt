@@ -10,4 +10,5 @@ add_library(estbench_trajectory STATIC
   trajectory_scan.cpp)
 target_include_directories(estbench_trajectory PUBLIC ${ESTBENCH_CORE_DIR})
 target_compile_features(estbench_trajectory PUBLIC cxx_std_17)
+target_compile_options(estbench_trajectory PRIVATE -Wall -Wextra -Wpedantic)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_trajectory)

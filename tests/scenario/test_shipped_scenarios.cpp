@@ -32,8 +32,12 @@ TEST_P(ShippedScenario, LoadsWithinTheLimits) {
     for (std::size_t j = 0; j < 6; ++j) {
         const JointDescription& joint = s.robot.joints[j];
         EXPECT_LE(extremes[j].peak_speed_rad_s, joint.velocity_limit_rad_s) << "joint " << j + 1;
-        if (joint.lower_rad) EXPECT_GE(extremes[j].min_q_rad, *joint.lower_rad) << "joint " << j + 1;
-        if (joint.upper_rad) EXPECT_LE(extremes[j].max_q_rad, *joint.upper_rad) << "joint " << j + 1;
+        if (joint.lower_rad) {
+            EXPECT_GE(extremes[j].min_q_rad, *joint.lower_rad) << "joint " << j + 1;
+        }
+        if (joint.upper_rad) {
+            EXPECT_LE(extremes[j].max_q_rad, *joint.upper_rad) << "joint " << j + 1;
+        }
     }
     // Starts and ends at rest, at Home.
     for (double t_s : {0.0, s.duration_s}) {
@@ -48,7 +52,7 @@ TEST_P(ShippedScenario, LoadsWithinTheLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
-                         ::testing::Values("pick_and_place", "periodic_toy", "chirp"));
+                         ::testing::Values("pick_and_place", "periodic_toy", "chirp", "fast_reversals"));
 
 double milestone_time(const Scenario& s, const std::string& name) {
     for (const auto& m : s.milestones)
