@@ -65,6 +65,19 @@ ElementLines scan_lines(const std::filesystem::path& path, const std::string& xm
     return lines;
 }
 
+// urdfdom names the element it rejects in brackets ("Joint [elbow] is missing ..."): the line
+// of the first bracketed name that is a link or joint, or 0.
+int line_named_in(const std::string& message, const ElementLines& lines) {
+    for (std::size_t open = message.find('['); open != std::string::npos; open = message.find('[', open + 1)) {
+        const std::size_t close = message.find(']', open);
+        if (close == std::string::npos) break;
+        const std::string name = message.substr(open + 1, close - open - 1);
+        if (const auto joint = lines.joints.find(name); joint != lines.joints.end()) return joint->second;
+        if (const auto link = lines.links.find(name); link != lines.links.end()) return link->second;
+    }
+    return 0;
+}
+
 std::array<double, 3> to_array(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
 std::array<double, 3> rpy_of(const urdf::Rotation& rotation) {
@@ -177,9 +190,9 @@ UrdfTree read_urdf_tree(const std::filesystem::path& path) {
         model = urdf::parseURDF(xml);
         console_bridge::restorePreviousOutputHandler();
         if (!model)
-            fail(path, 0, "not a valid URDF: " +
-                              (handler.messages.empty() ? std::string("urdfdom rejected it")
-                                                        : handler.messages));
+            fail(path, line_named_in(handler.messages, lines),
+                 "not a valid URDF: " +
+                     (handler.messages.empty() ? std::string("urdfdom rejected it") : handler.messages));
     }
 
     UrdfTree tree;

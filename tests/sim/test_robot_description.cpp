@@ -156,7 +156,7 @@ TEST(RobotDescription, MalformedUrdfNamesFileAndLine) {
     expect_error(replace(two_link_urdf, "<link name=\"tip\"/>", "<link name=\"tip\">"), two_link_side,
                  {"robot.urdf:", "not well-formed XML"});
     expect_error(replace(two_link_urdf, "<parent link=\"upper\"/><child link=\"lower\"/>", "<parent link=\"upper\"/>"),
-                 two_link_side, {"robot.urdf", "not a valid URDF", "elbow"});
+                 two_link_side, {"robot.urdf:17:", "not a valid URDF", "elbow"});
     expect_error(replace(two_link_urdf, "type=\"continuous\"", "type=\"prismatic\""), two_link_side,
                  {"robot.urdf:17:", "joint 'elbow'", "prismatic"});
     expect_error(replace(two_link_urdf, "ixx=\"0.02\" iyy=\"0.03\" izz=\"0.04\"", "ixx=\"0.01\" iyy=\"0.01\" izz=\"0.05\""),
