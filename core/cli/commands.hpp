@@ -23,6 +23,8 @@ using CommandAction = std::function<int()>;
 void register_plugins_command(CLI::App& app, CommandAction& action);
 void register_simulate_command(CLI::App& app, CommandAction& action);
 void register_measure_command(CLI::App& app, CommandAction& action);
+void register_run_command(CLI::App& app, CommandAction& action);
+void register_leaderboard_command(CLI::App& app, CommandAction& action);
 void register_apply_command(CLI::App& app, CommandAction& action);
 
 }  // namespace estbench::cli

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     estbench::cli::register_plugins_command(app, action);
     estbench::cli::register_simulate_command(app, action);
     estbench::cli::register_measure_command(app, action);
+    estbench::cli::register_run_command(app, action);
+    estbench::cli::register_leaderboard_command(app, action);
     estbench::cli::register_apply_command(app, action);
 
     try {

@@ -1,0 +1,75 @@
+// `estbench run MATRIX.yaml`: runs a scenario matrix (or one shard of it) into a run folder.
+#include "cli/command_line_text.hpp"
+#include "cli/commands.hpp"
+#include "matrix/shard.hpp"
+#include "runner/matrix_runner.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <string>
+
+#include <unistd.h>
+
+namespace estbench::cli {
+
+namespace {
+
+struct RunCommandOptions {
+    std::string matrix_file;
+    std::string output_dir;
+    std::size_t jobs = 0;
+    std::string shard = "1/1";
+    bool resume = false;
+    std::string cache_dir;
+    PluginFolderOption plugins;
+};
+
+}  // namespace
+
+void register_run_command(CLI::App& app, CommandAction& action) {
+    auto options = std::make_shared<RunCommandOptions>();
+    CLI::App* command = app.add_subcommand(
+        "run", "Run a scenario matrix: every estimator configuration on every scenario x rate x "
+               "sensor x seed, scored against the simulated truth");
+    command->add_option("matrix", options->matrix_file, "The matrix file (YAML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command->add_option("-o,--output", options->output_dir,
+                        "Run folder (default: results/<matrix name>)");
+    command->add_option("-j,--jobs", options->jobs,
+                        "Worker processes in parallel (default: the number of logical CPUs)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--shard", options->shard,
+                        "Run only shard I of N (I/N): the cells whose index % N == I - 1");
+    command->add_flag("--resume", options->resume,
+                      "Finish a run folder that already holds a run: runs with a result are kept");
+    command->add_option("--cache-dir", options->cache_dir,
+                        "Folder of the truth cache (default: <run folder>/cache); may be shared "
+                        "by several run folders");
+    add_plugin_folder_option(*command, options->plugins);
+    command->callback([&action, options] {
+        action = [options] {
+            MatrixRunOptions run;
+            run.matrix_file = options->matrix_file;
+            run.output_dir = options->output_dir;
+            run.jobs = options->jobs;
+            run.shard = parse_shard(options->shard);
+            run.resume = options->resume;
+            run.plugin_folders = options->plugins.folders;
+            run.cache_dir = options->cache_dir;
+            run.command_line = command_line_text();
+            run.progress_bar = ::isatty(STDERR_FILENO) == 1;
+            const MatrixRunSummary summary = run_matrix(run);
+            std::string statuses;
+            for (const auto& [status, n] : summary.aggregation.by_status)
+                statuses += (statuses.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+            spdlog::info("{} runs ({}) in {:.1f} s; results in {}", summary.aggregation.found,
+                         statuses.empty() ? "none" : statuses, summary.wall_time_s,
+                         summary.output_dir.string());
+            return 0;
+        };
+    });
+}
+
+}  // namespace estbench::cli

@@ -1,0 +1,135 @@
+#include "runner/cell_worker.hpp"
+
+#include "report/atomic_file.hpp"
+#include "report/number_text.hpp"
+#include "report/runs_csv.hpp"
+#include "results/run_folder.hpp"
+#include "runner/child_process.hpp"
+#include "runner/run_execution.hpp"
+#include "sensor/sensor_model.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <sstream>
+
+namespace estbench {
+
+namespace {
+
+constexpr const char* kStatusPrefix = "STATUS ";
+
+// What the run's own child process does: execute, then send "STATUS <s>\n" + the rows' CSV.
+int run_in_child(const RunInputs& inputs, int fd) {
+    const std::vector<RunRow> rows = execute_run(inputs);
+    const RunStatus status = rows.empty() ? RunStatus::error : rows.front().status;
+    const std::string message =
+        std::string(kStatusPrefix) + std::string(run_status_name(status)) + "\n" + runs_csv_text(rows);
+    return write_all(fd, message) ? 0 : 74;
+}
+
+std::string seconds_text(double s) { return number_text(s) + " s"; }
+
+// The run's rows from its child's outcome: the child's own rows when it finished, a status
+// of the runner's making when it did not.
+std::vector<RunRow> rows_from_outcome(const PlannedRun& run, const ChildOutcome& outcome,
+                                      double timeout_s, RunStatus& status, std::string& csv) {
+    if (outcome.kind == ChildOutcome::Kind::timed_out) {
+        status = RunStatus::timeout;
+        return failure_rows(run, status,
+                            "no result within limits.timeout_s = " + seconds_text(timeout_s) +
+                                "; the worker process was killed");
+    }
+    const std::string& out = outcome.output;
+    const auto newline = out.find('\n');
+    if (outcome.succeeded() && out.rfind(kStatusPrefix, 0) == 0 && newline != std::string::npos) {
+        const std::string name = out.substr(std::string(kStatusPrefix).size(),
+                                            newline - std::string(kStatusPrefix).size());
+        const std::string body = out.substr(newline + 1);
+        if (auto parsed = parse_run_status(name);
+            parsed && body.rfind(runs_csv_header() + "\n", 0) == 0 && body.back() == '\n') {
+            status = *parsed;
+            csv = body;
+            return {};
+        }
+    }
+    status = RunStatus::crashed;
+    std::string message = "the worker process " + outcome.describe() + " before it sent a result";
+    if (const auto failed = out.find("child failed: "); failed != std::string::npos) {
+        std::string reason = out.substr(failed + 14);
+        while (!reason.empty() && reason.back() == '\n') reason.pop_back();
+        message += " (" + reason + ")";
+    }
+    return failure_rows(run, status, message);
+}
+
+}  // namespace
+
+std::string done_line(std::size_t run_index, RunStatus status) {
+    return "done " + std::to_string(run_index) + " " + std::string(run_status_name(status)) + "\n";
+}
+
+bool parse_done_line(const std::string& line, std::size_t& run_index, RunStatus& status) {
+    std::istringstream in(line);
+    std::string word, index_text, status_text;
+    if (!(in >> word >> index_text >> status_text) || word != "done") return false;
+    auto [ptr, error] = std::from_chars(index_text.data(), index_text.data() + index_text.size(), run_index);
+    if (error != std::errc() || ptr != index_text.data() + index_text.size()) return false;
+    const auto parsed = parse_run_status(status_text);
+    if (!parsed) return false;
+    status = *parsed;
+    return true;
+}
+
+void write_run_result(const std::filesystem::path& output_dir, const PlannedRun& run,
+                      const std::vector<RunRow>& rows) {
+    write_runs_csv(run_folder::run_result_file(output_dir, run.run_id), rows);
+}
+
+int run_cell(const CellJob& job, int report_fd) {
+    const MatrixPlan& plan = job.plan;
+    const CellKey& cell = plan.cells[job.cell];
+    const SensorModel& sensor = plan.matrix.sensors[cell.sensor];
+    const double rate_hz = plan.matrix.rates_hz[cell.rate];
+    const std::uint64_t seed = plan.matrix.seeds[cell.seed];
+
+    PositionLog log;
+    std::string measure_error;
+    try {
+        log = measure(job.truth, sensor, rate_hz, seed);
+    } catch (const std::exception& e) {
+        measure_error = std::string("measuring the cell's log failed: ") + e.what();
+    }
+
+    const KeepRule& keep = plan.matrix.keep;
+    const TimeWindow window{keep.window_begin_s, keep.window_end_s};
+    const double timeout_s = plan.matrix.timeout_s;
+    for (std::size_t index : job.runs) {
+        const PlannedRun& run = plan.runs[index];
+        const ResolvedConfiguration& configuration = plan.configuration_of(run);
+        RunStatus status = RunStatus::error;
+        std::vector<RunRow> rows;
+        std::string csv;
+        if (!measure_error.empty()) {
+            rows = failure_rows(run, status, measure_error);
+        } else if (!configuration.library) {
+            status = RunStatus::failed_to_load;
+            rows = failure_rows(run, status, configuration.load_error);
+        } else {
+            const RunInputs inputs{run,    configuration,    job.truth, log,
+                                   sensor, plan.matrix.scoring, window, job.output_dir};
+            const auto deadline = std::chrono::steady_clock::now() +
+                                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(timeout_s));
+            ChildProcess child = ChildProcess::start(
+                [&inputs](int fd) { return run_in_child(inputs, fd); }, {report_fd});
+            const ChildOutcome outcome = child.wait(deadline);
+            rows = rows_from_outcome(run, outcome, timeout_s, status, csv);
+        }
+        if (csv.empty()) csv = runs_csv_text(rows);
+        write_file_atomically(run_folder::run_result_file(job.output_dir, run.run_id), csv);
+        if (!write_all(report_fd, done_line(index, status))) return 75;
+    }
+    return 0;
+}
+
+}  // namespace estbench

@@ -1,0 +1,78 @@
+// A forked child process that reports to its parent through a pipe. The runner isolates every
+// estimator run this way: whatever the plugin does (crash, hang, abort), only the child dies.
+// Children die with their parent (PR_SET_PDEATHSIG), so a killed runner leaves no orphans
+// writing into the run folder.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <sys/types.h>
+
+namespace estbench {
+
+// How a child ended.
+struct ChildOutcome {
+    enum class Kind { exited, signaled, timed_out };
+    Kind kind = Kind::exited;
+    int exit_code = 0;  // exited
+    int signal = 0;     // signaled (timed_out children are killed with SIGKILL)
+    std::string output; // everything the child wrote to its pipe
+
+    bool succeeded() const { return kind == Kind::exited && exit_code == 0; }
+    // "was killed by signal 11 (Segmentation fault)", "exited with status 3", ...
+    std::string describe() const;
+};
+
+class ChildProcess {
+public:
+    // Forks; the child runs body(fd) with fd the write end of the pipe, then _exit()s with the
+    // value it returns (an exception escaping body gives exit status 70 and its message on the
+    // pipe). `close_in_child` are file descriptors the child must not hold (the parent's ends
+    // of other children's pipes). Throws std::system_error if fork or pipe fails.
+    static ChildProcess start(const std::function<int(int fd)>& body,
+                              const std::vector<int>& close_in_child = {});
+
+    ChildProcess(ChildProcess&& other) noexcept;
+    ChildProcess& operator=(ChildProcess&& other) noexcept;
+    ChildProcess(const ChildProcess&) = delete;
+    ChildProcess& operator=(const ChildProcess&) = delete;
+    // Kills and reaps a child that is still running.
+    ~ChildProcess();
+
+    pid_t pid() const { return pid_; }
+    int fd() const { return fd_; }  // the read end, for poll(); -1 once the pipe is closed
+
+    // Reads what is available without blocking; returns false at end of file (the child
+    // closed its end: it has exited or is about to).
+    bool read_available();
+    // New complete lines received since the last call (without their '\n').
+    std::vector<std::string> take_lines();
+    const std::string& output() const { return output_; }
+
+    // Blocks until end of file or the deadline; on the deadline, kills the child. Then reaps
+    // it. Use for one child at a time.
+    ChildOutcome wait(std::optional<std::chrono::steady_clock::time_point> deadline);
+    // After read_available() returned false: reaps the child (blocking briefly).
+    ChildOutcome reap();
+    void kill_now();
+
+private:
+    ChildProcess(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
+    void close_pipe();
+    ChildOutcome finish(bool timed_out);
+
+    pid_t pid_ = -1;
+    int fd_ = -1;
+    std::string output_;
+    std::size_t lines_taken_ = 0;  // offset in output_ up to which lines were taken
+    bool killed_ = false;
+};
+
+// Writes all of `text` to fd (retrying on partial writes). Returns false on error.
+bool write_all(int fd, const std::string& text);
+
+}  // namespace estbench

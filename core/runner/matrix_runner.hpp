@@ -1,0 +1,50 @@
+// `estbench run`: executes a matrix (or one shard of it) into a run folder. Truth is simulated
+// once per scenario (cached by content hash), each cell's log is measured once in the cell's
+// worker process, and every estimator run executes in a process of its own, so that a plugin
+// that crashes, hangs, throws or returns NaN is a status in the results and every other run
+// still completes. Results are written as they complete; --resume finishes an interrupted run.
+#pragma once
+
+#include "matrix/shard.hpp"
+#include "runner/aggregation.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace estbench {
+
+// A run that cannot start (e.g. the folder already holds a run and --resume was not given).
+class RunnerError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct MatrixRunOptions {
+    std::filesystem::path matrix_file;
+    std::filesystem::path output_dir;  // empty: results/<matrix name>
+    std::size_t jobs = 0;              // parallel worker processes; 0: the number of logical CPUs
+    Shard shard;                       // 1/1: the whole matrix
+    bool resume = false;               // finish a run folder that already holds a run
+    std::vector<std::filesystem::path> plugin_folders;  // searched first
+    std::filesystem::path cache_dir;   // truth cache; empty: <output_dir>/cache
+    std::string command_line;          // for provenance.json
+    bool progress_bar = false;         // draw a bar (stderr is a terminal) instead of log lines
+};
+
+struct MatrixRunSummary {
+    std::filesystem::path output_dir;
+    std::size_t runs_in_shard = 0;
+    std::size_t runs_already_done = 0;  // found on disk (resume)
+    std::size_t runs_executed = 0;
+    AggregationSummary aggregation;
+    double wall_time_s = 0.0;
+};
+
+// Throws MatrixError for a bad matrix or scenario, RunnerError for a folder it may not use,
+// ReportWriteError when the folder cannot be written. Failing runs never throw.
+MatrixRunSummary run_matrix(const MatrixRunOptions& options);
+
+}  // namespace estbench
