@@ -120,7 +120,8 @@ def _window(truth, window):
         if not t1 > t0:
             raise RunFolderError(f"--window {t0:g} {t1:g}: expected T0 < T1 (seconds)")
         return t0, t1
-    return float(truth.t[0]), float(truth.t[0]) + DEFAULT_WINDOW_S
+    # The first 2.5 s, or the whole kept window when it is shorter.
+    return float(truth.t[0]), min(float(truth.t[0]) + DEFAULT_WINDOW_S, float(truth.t[-1]))
 
 
 def _most_moving_joint(truth, mask):
@@ -148,30 +149,35 @@ def _y_limits(truth_values, series):
     return lo - pad, hi + pad
 
 
-def _rms_error(truth, t, values, prefix, joint):
-    """RMS difference from the truth interpolated at the estimate times (NaNs ignored)."""
+def _median_abs_error(truth, t, values, prefix, joint):
+    """Median |estimate - truth| (truth interpolated at the estimate times; NaNs ignored): a
+    typical error that a warm-up transient does not inflate."""
     reference = np.interp(t, truth.t, truth.values[prefix][:, joint])
-    difference = values - reference
+    difference = np.abs(values - reference)
     difference = difference[np.isfinite(difference)]
-    return float(np.sqrt(np.mean(difference ** 2))) if difference.size else math.inf
+    return float(np.median(difference)) if difference.size else math.inf
 
 
 def _row_layout(truth, truth_mask, estimates, prefix, joint):
-    """One row's y limits, drawing order (noisiest first, so it cannot hide the rest) and the
-    estimates that run partly off its scale (over 1.5 % of their samples outside: more than
-    the percentiles the limits leave out, so only estimates the cap cut off)."""
+    """One row's y limits; its drawing order (largest typical error first, so the noisiest
+    estimate cannot hide the rest); the estimates that run partly off scale (over 1.5 % of
+    their samples outside: more than the percentiles the limits leave out, so only estimates
+    the cap cut off); and, of those, the ones drawn faded: those whose typical error is over a
+    quarter of the axis range (noise, not a short transient)."""
     truth_values = truth.values[prefix][truth_mask, joint]
     series = [data.values[prefix][mask, joint] for _, data, mask in estimates]
     low, high = _y_limits(truth_values, series)
-    errors = [_rms_error(truth, data.t[mask], values, prefix, joint)
+    errors = [_median_abs_error(truth, data.t[mask], values, prefix, joint)
               for (_, data, mask), values in zip(estimates, series)]
-    beyond = set()
+    beyond, faded = set(), set()
     for n, values in enumerate(series):
         finite = values[np.isfinite(values)]
         if finite.size and np.mean((finite < low) | (finite > high)) > 0.015:
             beyond.add(n)
+            if errors[n] > 0.25 * (high - low):
+                faded.add(n)
     order = sorted(range(len(estimates)), key=lambda n: (-errors[n], n))
-    return {"limits": (low, high), "order": order, "beyond": beyond}
+    return {"limits": (low, high), "order": order, "beyond": beyond, "faded": faded}
 
 
 def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=None):
@@ -234,9 +240,9 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
                 sigma3 = 3.0 * np.sqrt(np.clip(variance[mask, j], 0.0, None))
                 axis.fill_between(t, values - sigma3, values + sigma3, color=color, alpha=0.18,
                                   linewidth=0, zorder=1)
-            beyond = n in row["beyond"]
+            faded = n in row["faded"]
             axis.plot(t, values, color=color, linestyle=styles.linestyle(config),
-                      linewidth=0.8 if beyond else 1.2, alpha=0.55 if beyond else 1.0,
+                      linewidth=0.8 if faded else 1.2, alpha=0.55 if faded else 1.0,
                       zorder=2 + 0.01 * layer)
         axis.plot(truth.t[truth_mask], truth.values[prefix][truth_mask, j], color=TRUTH_COLOR,
                   linewidth=1.6, zorder=3)
@@ -265,7 +271,7 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
     caption += (f"±3σ bands: {', '.join(banded)}. " if banded
                 else "No estimator here reports variances. ")
     if off_scale:
-        caption += "Partly off scale (faded): " + ", ".join(
+        caption += "Partly off scale: " + ", ".join(
             f"{labels.get(c, c[0])} ({', '.join(off_scale[c])})"
             for c in sort_configs(off_scale)) + ". "
     caption += "Configurations: " + "; ".join(

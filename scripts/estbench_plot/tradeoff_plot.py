@@ -94,7 +94,7 @@ def _draw_panel(axis, run, configs, cell, panel, styles, sweeps, annotations):
     axis.set_xlabel(f"{quantity} delay (ms)")
     axis.set_ylabel(f"{quantity} RMSE ({unit})")
     axis.set_title(quantity.capitalize(), loc="left", fontsize=10, fontweight="bold")
-    return labels
+    return {"labels": labels, "points": list(points.values())}
 
 
 def make_tradeoff_figure(run, scenario, rate_hz, sensor, styles, labels, figures_dir):
@@ -112,7 +112,7 @@ def make_tradeoff_figure(run, scenario, rate_hz, sensor, styles, labels, figures
     figure, axes = plt.subplots(1, 2, figsize=(FIGURE_WIDTH_IN, height_in))
     drawn = [_draw_panel(axis, run, configs, cell, panel, styles, sweeps, annotations)
              for axis, panel in zip(axes, PANELS)]
-    if all(labels is None for labels in drawn):
+    if all(panel is None for panel in drawn):
         plt.close(figure)
         return None
     handles = [Line2D([], [], linestyle="none", marker="o", markersize=6.5,
@@ -128,11 +128,12 @@ def make_tradeoff_figure(run, scenario, rate_hz, sensor, styles, labels, figures
     figure.suptitle(title, y=0.99)
     figure.legend(handles=handles, loc="upper center", ncol=ncol, frameon=False,
                   bbox_to_anchor=(0.5, 1 - 0.36 / height_in))
-    top_in = 0.5 + 0.25 * legend_rows
+    top_in = 0.6 + 0.25 * legend_rows
     figure.subplots_adjust(left=0.1, right=0.98, bottom=0.13, wspace=0.3,
                            top=1 - top_in / height_in)
-    for axis, labels in zip(axes, drawn):
-        place_labels(figure, axis, labels or [])
+    for axis, panel in zip(axes, drawn):
+        if panel:
+            place_labels(figure, axis, panel["labels"], panel["points"])
     name = figure_name("tradeoff", scenario, sensor, rate_hz)
     save_figure(figure, os.path.join(figures_dir, name))
 
