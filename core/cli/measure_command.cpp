@@ -6,6 +6,7 @@
 // The sensor: the scenario's own `sensor:` section if it has one (else an ideal sensor), replaced
 // by --sensor FILE if given, then changed setting by setting by the options given.
 #include "cli/commands.hpp"
+#include "report/number_text.hpp"
 #include "report/position_log_csv.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/truth_rate.hpp"
@@ -124,6 +125,16 @@ int run_measure(const MeasureOptions& o) {
         if (!(std::isfinite(o.truth_rate_hz) && o.truth_rate_hz >= o.rate_hz))
             throw std::runtime_error("--truth-rate must be a finite number of Hz >= --rate");
         truth_rate_hz = o.truth_rate_hz;
+        // Without jitter or interpolation every sample must fall on a report time: say so now,
+        // before spending the simulation.
+        const double ratio = truth_rate_hz / o.rate_hz;
+        if (sensor.timestamp_jitter_s == 0.0 && !sensor.interpolate_truth &&
+            std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+            throw std::runtime_error("--truth-rate " + number_text(truth_rate_hz) +
+                                     " Hz is not a whole multiple of --rate " + number_text(o.rate_hz) +
+                                     " Hz, so the samples would miss the truth's report times (give a "
+                                     "multiple, omit --truth-rate, or use a sensor with jitter or "
+                                     "interpolate_truth: true)");
     }
     const SimulationResult result = simulate_scenario(scenario, truth_rate_hz);
     spdlog::info("simulated {}: {:.3f} s of truth at {} Hz in {:.2f} s", scenario.name,

@@ -106,6 +106,12 @@ TEST(MeasureCommand, RefusesContradictoryOptions) {
     EXPECT_NE(missing.output.find("needs --sigma"), std::string::npos) << missing.output;
     const auto grid = run_cli(measure_args(dir / "z.csv", "--encoder robot --quantization-step 0.001"), dir);
     EXPECT_NE(grid.exit_code, 0);
+    // 50 Hz does not divide a 1030 Hz truth: refused before simulating.
+    const auto rates = run_cli("measure " + test::shipped_scenario("periodic_toy").string() +
+                                   " --rate 50 --truth-rate 1030 -o " + (dir / "w.csv").string(), dir);
+    EXPECT_NE(rates.exit_code, 0);
+    EXPECT_NE(rates.output.find("--truth-rate 1030 Hz is not a whole multiple of --rate 50 Hz"), std::string::npos)
+        << rates.output;
 }
 
 }  // namespace
