@@ -77,8 +77,15 @@ TEST(Tracking, ExactModelTracksExactly) {
     SimulationOptions options;
     options.report_rate_hz = 200.0;
     options.friction = false;
-    const SimulationResult result = simulate(robot, reference, options);
-    EXPECT_LT(result.max_tracking_error_rad, 1e-8);
+    for (double accuracy : {1e-8, 1e-10}) {
+        options.accuracy = accuracy;
+        const SimulationResult result = simulate(robot, reference, options);
+        std::printf("[ figure ] exact model, accuracy %g: max tracking error %.3g rad\n", accuracy,
+                    result.max_tracking_error_rad);
+        // The minimum-jerk move is a polynomial: without BDF's 10 ms step cap this case erred
+        // by 1e-5 rad at accuracy 1e-10 (see IntegratorKind).
+        EXPECT_LT(result.max_tracking_error_rad, 100 * accuracy);
+    }
 }
 
 TEST(Tracking, TorqueSaturatesAtPeakAndNeverBeyond) {

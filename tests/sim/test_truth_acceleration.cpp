@@ -2,6 +2,7 @@
 // ends it agrees with a central difference of the simulated u; between step ends (dense reports)
 // q, u and u-dot agree with a run whose steps end at every report.
 #include "sim/simulation.hpp"
+#include "trajectory/joint_segment_trajectory.hpp"
 #include "sim_fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -114,21 +115,30 @@ INSTANTIATE_TEST_SUITE_P(Integrators, DenseReports,
                          });
 
 // AccelerationReports::interpolated: the same steps, the same q and u, and u-dot within a
-// stated bound of the realized one (largest where a minimum-jerk segment starts or ends, whose
-// jerk jump puts a kink in u-dot that a cubic through neighbouring step ends rounds off).
+// stated bound of the realized one. Measured on the 10 s pick-and-place motion of
+// benchmarks/simulation: the error is largest where a minimum-jerk segment starts or ends, whose
+// jerk jump puts a kink in u-dot that a cubic through neighbouring step ends rounds off.
 TEST(TruthAcceleration, InterpolatedAccelerationsStayNearRealizedOnes) {
     const RobotDescription robot = testing::load_jaco();
-    std::vector<double> target = robot.home_q_rad;
-    for (std::size_t j = 0; j < target.size(); ++j) target[j] += (j % 2 ? -0.5 : 0.6);
-    const testing::MinimumJerkMove move(robot.home_q_rad, target, 0.3, 1.8, 0.9);
+    const auto plus = [](std::vector<double> q, const std::vector<double>& d) {
+        for (std::size_t j = 0; j < q.size(); ++j) q[j] += d[j];
+        return q;
+    };
+    const std::vector<double> home = robot.home_q_rad;
+    const auto above_pick = plus(home, {0.6, -0.3, 0.4, 0.0, 0.3, 0.5});
+    const auto pick = plus(above_pick, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
+    const auto above_place = plus(home, {0.0, -0.3, 0.4, 0.3, 0.3, -0.2});
+    const auto place = plus(above_place, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
+    const JointSegmentTrajectory motion(home, {{above_pick, 2.0}, {pick, 1.0}, {pick, 1.0}, {above_pick, 1.0},
+                                               {above_place, 2.0}, {place, 0.7}, {place, 0.8}, {home, 1.5}});
     SimulationOptions realized;
     realized.report_rate_hz = 1000.0;
     realized.payload = PayloadSpec{};
-    realized.payload_events = {{0.2, true}, {2.5, false}};
+    realized.payload_events = {{3.5, true}, {8.1, false}};
     SimulationOptions interpolated = realized;
     interpolated.acceleration_reports = AccelerationReports::interpolated;
-    const SimulationResult a = simulate(robot, move, realized);
-    const SimulationResult b = simulate(robot, move, interpolated);
+    const SimulationResult a = simulate(robot, motion, realized);
+    const SimulationResult b = simulate(robot, motion, interpolated);
     ASSERT_EQ(a.integrator_steps, b.integrator_steps);
     EXPECT_EQ(a.truth.position_rad.data, b.truth.position_rad.data);
     EXPECT_EQ(a.truth.velocity_rad_s.data, b.truth.velocity_rad_s.data);
