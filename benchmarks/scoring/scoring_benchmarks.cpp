@@ -100,8 +100,12 @@ void score_run(benchmark::State& state, double jitter_periods) {
     state.counters["samples"] = static_cast<double>(log.sample_count());
 }
 
-void score_on_report_times(benchmark::State& state) { score_run(state, 0.0); }
-void score_jittered(benchmark::State& state) { score_run(state, 0.2); }
+void score_on_report_times(benchmark::State& state) {
+    score_run(state, 0.0);
+}
+void score_jittered(benchmark::State& state) {
+    score_run(state, 0.2);
+}
 
 void rates(benchmark::internal::Benchmark* b) {
     for (int rate : {50, 100, 500, 1000, 10000}) b->Arg(rate);

@@ -6,13 +6,13 @@
 //     sample period), on every ceil(n/coarse_samples)-th estimate, with the truth linearly
 //     interpolated between reports.
 //  2. Subset refinement, on the same subset with the quintic Hermite truth (when the subset is
-//     at most a quarter of the estimates): the root of f'(tau) within four coarse steps either
-//     side of the coarse minimum, by Gauss-Newton steps
-//     until f' has changed sign, then Illinois regula falsi on the bracket (bisection when a
-//     step leaves it).
-//  3. Full refinement: the same iterations on every estimate, from the subset's minimum, within
-//     four coarse steps of it, until a step is below tolerance_s or could lower f by less than
-//     relative_tolerance of it (typically two or three sweeps).
+//     at most a quarter of the estimates): the root of f'(tau), starting in a bracket of two
+//     coarse steps either side of the coarse minimum, by Gauss-Newton steps (which may carry
+//     the bracket further out, downhill) until f' has changed sign, then Illinois regula falsi
+//     on the bracket (bisection when a step leaves it).
+//  3. Full refinement: the same iterations on every estimate, from the subset's minimum, until
+//     a step is below tolerance_s or could lower f by less than relative_tolerance of it
+//     (typically two or three sweeps).
 // Every series (joint x quantity) is refined in the same sweeps, each at its own shift.
 // See docs/metrics.md (Delay).
 #pragma once

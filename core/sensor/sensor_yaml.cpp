@@ -24,7 +24,9 @@ public:
 
     [[noreturn]] void fail(const std::string& what) const {
         std::string text = where_;
-        if (!key_.empty()) text += (text.empty() ? "" : ".") + key_;
+        // "file: sensors.s" + ".noise", or "file" + ": noise".
+        if (!key_.empty())
+            text += (text.empty() ? "" : text.find(": ") == std::string::npos ? ": " : ".") + key_;
         const YAML::Mark mark = node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
         if (mark.line >= 0)
             text += " (line " + std::to_string(mark.line + 1) + ", column " +

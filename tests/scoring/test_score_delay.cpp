@@ -80,8 +80,8 @@ TEST_F(DelayCase, ATruthReportedAtUnevenTimesIsInterpolatedToo) {
         uneven.acceleration_rad_s2.joint_count = 1;
     PortableRandom random(12, 0);
     for (int i = 0; i <= 105500; ++i) {
-        const double t = i == 0 || i == 105500 ? i / 10000.0
-                                               : i / 10000.0 + 3e-5 * random.uniform_symmetric();
+        const double t =
+            i == 0 || i == 105500 ? i / 10000.0 : i / 10000.0 + 3e-5 * random.uniform_symmetric();
         uneven.time_s.push_back(t);
         uneven.position_rad.data.push_back(sines[0].at(t, 0));
         uneven.velocity_rad_s.data.push_back(sines[0].at(t, 1));

@@ -142,7 +142,7 @@ TEST_F(PrecisionCase, ANonFiniteEstimateMakesItsJointsMetricsNaN) {
     EXPECT_TRUE(std::isnan(scores[2].vel_max_abs));
     EXPECT_TRUE(std::isnan(scores[2].vel_delay_s));
     EXPECT_TRUE(std::isnan(scores[2].vel_jitter));
-    EXPECT_LT(scores[2].acc_rmse, 1e-5);  // the joint's other quantity is unaffected
+    EXPECT_LT(scores[2].acc_rmse, 1e-5);   // the joint's other quantity is unaffected
     EXPECT_LT(scores[1].vel_rmse, 1e-10);  // and so are the other joints
 }
 

@@ -97,6 +97,17 @@ TEST(SensorYaml, UnknownKeysNameTheLineAndTheKey) {
     expect_error("name: a\nname: b\n", {"line 2", "given twice"});
 }
 
+TEST(SensorYaml, AFileOfItsOwnIsNamedWithTheKeyAfterIt) {
+    try {
+        parse_sensor_model(YAML::Load("name: a\nnosie: 1\n"), "sensors/mine.yaml");
+        FAIL() << "expected an error";
+    } catch (const SensorModelError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("sensors/mine.yaml: nosie (line 2, column 1): ", 0),
+                  0u)
+            << e.what();
+    }
+}
+
 TEST(SensorYaml, WrongValuesSayWhatWasExpected) {
     expect_error("noise: {kind: uniform, bound_rad: abc}",
                  {"noise.bound_rad", "expected a number >= 0 (rad)", "'abc'"});
