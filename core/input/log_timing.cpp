@@ -1,6 +1,8 @@
 #include "input/log_timing.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 namespace estbench {
@@ -13,9 +15,14 @@ std::optional<double> median_time_step_s(const PositionLog& log) {
     const std::size_t middle = steps.size() / 2;
     std::nth_element(steps.begin(), steps.begin() + middle, steps.end());
     const double upper = steps[middle];
-    if (steps.size() % 2 == 1) return upper;
-    const double lower = *std::max_element(steps.begin(), steps.begin() + middle);
-    return lower + (upper - lower) / 2;
+    double median = upper;
+    if (steps.size() % 2 == 0) {
+        const double lower = *std::max_element(steps.begin(), steps.begin() + middle);
+        median = lower + (upper - lower) / 2;
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", median);
+    return std::strtod(text, nullptr);
 }
 
 }  // namespace estbench

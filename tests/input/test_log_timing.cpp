@@ -27,6 +27,14 @@ TEST(MedianTimeStep, AveragesTheTwoMiddleStepsOfAnEvenCount) {
     EXPECT_EQ(median_time_step_s(log_at({0, 1, 3, 6, 10})), 2.5);  // steps 1 2 3 4
 }
 
+TEST(MedianTimeStep, IsThePeriodALogWasWrittenWithNotOneStepsRoundingError) {
+    // Steps of a log written at 0.02 s: 0.14 - 0.12 is 0.020000000000000018 in binary and
+    // 0.12 - 0.1 is 0.01999999999999999; the median of these is one of them, not 0.02.
+    ASSERT_NE(0.14 - 0.12, 0.02);
+    EXPECT_EQ(median_time_step_s(log_at({0.1, 0.12, 0.14, 0.16, 0.18, 0.2})), 0.02);
+    EXPECT_EQ(median_time_step_s(log_at({0, 1e-4, 2e-4, 3e-4})), 1e-4);
+}
+
 TEST(MedianTimeStep, IsUnknownBelowTwoSamples) {
     EXPECT_FALSE(median_time_step_s(log_at({})));
     EXPECT_FALSE(median_time_step_s(log_at({1.0})));
