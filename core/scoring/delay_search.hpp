@@ -39,8 +39,10 @@ struct DelaySearchOptions {
     // interpolant's derivatives); 1e-8 s is 1/10000 of a 10 kHz sample period.
     double tolerance_s = 1e-8;
     // And stop when a further step could lower f by less than this share of f (the jitter by
-    // half of it): the delay is then within ~1e-5 sqrt(n) of its own statistical error.
-    double relative_tolerance = 1e-10;
+    // half of it): the delay is then within sqrt(1e-9 n) of its own statistical error (1 % for
+    // n = 10^5 estimates). Below that, f' of a noisy estimate steps at every report time (the
+    // truth's rounding times the noise), and chasing its root costs sweeps for nothing.
+    double relative_tolerance = 1e-9;
     int max_iterations = 40;
 };
 

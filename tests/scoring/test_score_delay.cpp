@@ -197,8 +197,9 @@ TEST_F(DelayCase, AgreesWithABruteForceScanOfTheRmse) {
     };
     const double coarse_tau = scan(0.0, 0.1, 1e-4).first;
     const auto [best_tau, best] = scan(coarse_tau - 2e-4, coarse_tau + 2e-4, 1e-7);
-    EXPECT_NEAR(scores[0].vel_delay_s, best_tau, 1.5e-7);
-    EXPECT_LE(scores[0].vel_jitter * scores[0].vel_jitter, best * (1.0 + 1e-9));
+    // The search stops within sqrt(2e-9 f / f'') ~ 1e-6 s; tau*'s statistical error is ~1e-4 s.
+    EXPECT_NEAR(scores[0].vel_delay_s, best_tau, 2e-6);
+    EXPECT_LE(scores[0].vel_jitter * scores[0].vel_jitter, best * (1.0 + 2e-9));
     EXPECT_NEAR(scores[0].vel_jitter, std::sqrt(best), 1e-9);
 }
 
