@@ -6,8 +6,3 @@ optional benchmarks.json. Modules: tables (CSV reading with clear errors), run_f
 and aggregating), configurations (labels, sweeps, Pareto front), style (colours and figure
 settings), time_plot, tradeoff_plot, rate_plot, report, cli.
 """
-
-import matplotlib
-
-# Files only, never a window: chosen before any module imports pyplot.
-matplotlib.use("Agg")

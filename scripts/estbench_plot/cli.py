@@ -6,15 +6,10 @@ import argparse
 import os
 import sys
 
-from . import rate_plot, time_plot, tradeoff_plot
 from .configurations import config_labels
 from .errors import RunFolderError
-from .rate_plot import make_rate_figure
-from .report import write_report
 from .run_folder import RunFolder, format_rate
-from .style import ConfigStyles, apply_style
-from .time_plot import make_time_figure, select_time_cells
-from .tradeoff_plot import make_tradeoff_figure
+from .time_cells import select_time_cells
 
 PROGRAM = "plot_results"
 
@@ -59,6 +54,14 @@ def run(argv):
     except RunFolderError as error:
         _note("error", error)
         return 1
+    # matplotlib loads only now, so checking the folder and the options stays quick; files
+    # only, never a window.
+    import matplotlib
+    matplotlib.use("Agg")
+    from . import rate_plot, time_plot, tradeoff_plot
+    from .report import write_report
+    from .style import ConfigStyles, apply_style
+
     for warning in folder.warnings:
         _note("warning", warning)
     problems = list(folder.warnings)
@@ -75,8 +78,8 @@ def run(argv):
     time_figures = []
     for cell in cells:
         try:
-            time_figures.append(make_time_figure(folder, cell, styles, labels, figures_dir,
-                                                 args.joint, args.window))
+            time_figures.append(time_plot.make_time_figure(
+                folder, cell, styles, labels, figures_dir, args.joint, args.window))
         except RunFolderError as error:
             errors.append(f"time plot of {cell.describe()}: {error}")
     if args.time_plots_only:
@@ -91,14 +94,14 @@ def run(argv):
     for scenario, sensor in folder.scenario_sensor_pairs():
         rates = folder.rates(scenario, sensor)
         for rate in rates:
-            figure = make_tradeoff_figure(folder, scenario, rate, sensor, styles, labels,
-                                          figures_dir)
+            figure = tradeoff_plot.make_tradeoff_figure(folder, scenario, rate, sensor, styles,
+                                                        labels, figures_dir)
             if figure and rate != rates[0]:
                 figure["fold"] = (f"{scenario} · sensor {sensor} at "
                                   f"{', '.join(format_rate(r) for r in rates[1:])} Hz")
             if figure:
                 tradeoff_figures.append(figure)
-        figure = make_rate_figure(folder, scenario, sensor, styles, labels, figures_dir)
+        figure = rate_plot.make_rate_figure(folder, scenario, sensor, styles, labels, figures_dir)
         if figure:
             rate_figures.append(figure)
 

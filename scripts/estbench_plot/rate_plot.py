@@ -8,6 +8,7 @@ import os
 import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
+from matplotlib.ticker import NullLocator
 
 from .naming import figure_name
 from .provenance import host_description
@@ -72,13 +73,14 @@ def make_rate_figure(run, scenario, sensor, styles, labels, figures_dir):
         (axes[1][0], "CPU cost", "ns per joint-sample",
          lambda c: _cost_series(run, c, scenario, sensor, rates)),
     )
-    anything = False
+    drawn = []  # configurations with at least one point, for the legend
     for axis, title, y_label, series in panels:
         for config in configs:
             xs, ys, lows, highs = series(config)
             if not xs:
                 continue
-            anything = True
+            if config not in drawn:
+                drawn.append(config)
             axis.errorbar(xs, ys, yerr=[lows, highs], color=styles.color(config),
                           linestyle=styles.linestyle(config), marker=styles.marker(config),
                           markersize=5, capsize=2.5, linewidth=1.2, elinewidth=0.9)
@@ -87,19 +89,18 @@ def make_rate_figure(run, scenario, sensor, styles, labels, figures_dir):
         readable_log_axis(axis, "y")
         axis.set_xticks(rates)
         axis.set_xticklabels([f"{r:g}" for r in rates])
-        if len(rates) > 1:
-            axis.minorticks_off()  # the rates themselves are the ticks
+        axis.xaxis.set_minor_locator(NullLocator())  # the rates themselves are the ticks
         axis.set_xlabel("sampling rate (Hz)")
         axis.set_ylabel(y_label)
         axis.set_title(title, loc="left", fontsize=10, fontweight="bold")
-    if not anything:
+    if not drawn:
         plt.close(figure)
         return None
     legend_axis = axes[1][1]
     legend_axis.axis("off")
     handles = [Line2D([], [], color=styles.color(c), linestyle=styles.linestyle(c),
                       marker=styles.marker(c), markersize=5, label=labels.get(c, c[0]))
-               for c in configs]
+               for c in configs if c in drawn]
     legend_axis.legend(handles=handles, loc="center", frameon=False,
                        fontsize=9 if len(handles) <= 12 else 7.5,
                        ncol=1 if len(handles) <= 12 else 2)
@@ -113,4 +114,8 @@ def make_rate_figure(run, scenario, sensor, styles, labels, figures_dir):
     name = figure_name("rates", scenario, sensor)
     save_figure(figure, os.path.join(figures_dir, name))
     caption = f"'{scenario}', sensor '{sensor}'" + (f"; costs measured on {host}." if host else ".")
+    unscored = [c for c in configs if c not in drawn]
+    if unscored:
+        caption += " Not shown, no successful run: " + ", ".join(
+            labels.get(c, c[0]) for c in unscored) + "."
     return {"file": name, "title": title, "caption": caption}

@@ -101,7 +101,11 @@ def make_tradeoff_figure(run, scenario, rate_hz, sensor, styles, labels, figures
     """Writes the two-panel (velocity, acceleration) figure of one scenario, rate and sensor;
     returns its file name, title and caption, or None when no run there succeeded."""
     cell = (scenario, rate_hz, sensor)
-    configs = [c for c in run.configs() if (c, cell) in run.groups]
+    present = [c for c in run.configs() if (c, cell) in run.groups]
+    configs = [c for c in present if run.run_counts(c, cell)[0] > 0]  # with a successful run
+    unscored = [c for c in present if c not in configs]
+    if not configs:
+        return None
     sweeps = find_sweeps(configs)
     annotations = _annotation_texts(configs, sweeps)
     estimators = list(dict.fromkeys(c[0] for c in configs))
@@ -141,4 +145,7 @@ def make_tradeoff_figure(run, scenario, rate_hz, sensor, styles, labels, figures
     if sweeps:
         caption += " Sweeps: " + "; ".join(
             f"{s.estimator} {s.param} = {', '.join(s.value_texts)}" for s in sweeps) + "."
+    if unscored:
+        caption += " Not shown, no successful run: " + ", ".join(
+            labels.get(c, c[0]) for c in unscored) + "."
     return {"file": name, "title": title, "caption": caption}

@@ -277,9 +277,9 @@ def write_leaderboard(out_dir, runs):
                            "acc_within_3sigma"):
                 values = np.array([r[metric] for r in ok if metric in r])
                 entry[f"{metric}_mean"] = float(np.mean(values)) if values.size else math.nan
-                if metric in ("vel_rmse", "acc_rmse"):
+                if metric in ("vel_rmse", "acc_rmse") and values.size > 1:
                     entry[f"{metric}_ci95"] = (T_975[values.size - 1] * np.std(values, ddof=1) /
-                                               math.sqrt(values.size)) if values.size > 1 else math.nan
+                                               math.sqrt(values.size))
             entry["ns_per_sample_median"] = float(np.median([r["ns_per_sample"] for r in ok])) \
                 if ok else math.nan
             board.append(entry)
