@@ -1,6 +1,7 @@
 #include "input/log_timing.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -20,8 +21,16 @@ std::optional<double> median_time_step_s(const PositionLog& log) {
         const double lower = *std::max_element(steps.begin(), steps.begin() + middle);
         median = lower + (upper - lower) / 2;
     }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.12g", median);
+    // Each time carries an error of up to half an ulp, so a difference of two is off by up to
+    // about 2 ulp of the largest time; keep only the decimal digits above twice that.
+    const double largest = std::max(std::fabs(log.time_s.front()), std::fabs(log.time_s.back()));
+    const double resolution = 4.0 * (std::nextafter(largest, HUGE_VAL) - largest);
+    const int digits = resolution > 0.0
+                           ? std::clamp(static_cast<int>(std::floor(std::log10(median / resolution))),
+                                        1, 15)
+                           : 15;
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, median);
     return std::strtod(text, nullptr);
 }
 

@@ -9,8 +9,9 @@ namespace estbench {
 
 // The median of the time steps t[k] - t[k-1] (s): the nominal period of a log whose steps
 // jitter or have gaps, as long as fewer than half the steps are gaps. nullopt below 2 samples.
-// Rounded to 12 significant digits, so that a log written in decimal seconds gives the period
-// it was written with (0.02 s, not the 0.020000000000000018 s of one floating-point step).
+// Rounded to the digits its times can resolve (a step's error is about 4 ulp of the largest
+// time), so that a log written in decimal seconds gives the period it was written with:
+// 0.02 s, not the 0.020000000000000018 s that one floating-point difference gives.
 std::optional<double> median_time_step_s(const PositionLog& log);
 
 }  // namespace estbench

@@ -33,6 +33,17 @@ TEST(MedianTimeStep, IsThePeriodALogWasWrittenWithNotOneStepsRoundingError) {
     ASSERT_NE(0.14 - 0.12, 0.02);
     EXPECT_EQ(median_time_step_s(log_at({0.1, 0.12, 0.14, 0.16, 0.18, 0.2})), 0.02);
     EXPECT_EQ(median_time_step_s(log_at({0, 1e-4, 2e-4, 3e-4})), 1e-4);
+    // A minute into a 10 kHz log the steps are off in the 11th digit; still 1e-4.
+    std::vector<double> late;
+    for (int k = 599990; k <= 600000; ++k) late.push_back(k / 10000.0);
+    EXPECT_EQ(median_time_step_s(log_at(late)), 1e-4);
+}
+
+TEST(MedianTimeStep, KeepsEveryDigitTheTimesResolve) {
+    // A step of 0.0123456789012 s near t = 1 s: the times resolve 13 digits of it, so all 12
+    // digits written survive, and the difference's own rounding error does not.
+    ASSERT_NE((1.0 + 0.0123456789012) - 1.0, 0.0123456789012);
+    EXPECT_EQ(median_time_step_s(log_at({1.0, 1.0 + 0.0123456789012})), 0.0123456789012);
 }
 
 TEST(MedianTimeStep, IsUnknownBelowTwoSamples) {
