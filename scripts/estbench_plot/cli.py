@@ -10,6 +10,7 @@ from .configurations import config_labels
 from .errors import RunFolderError
 from .run_folder import RunFolder, format_rate
 from .time_cells import select_time_cells
+from .time_configs import MAX_SHOWN, choose_configs
 
 PROGRAM = "plot_results"
 
@@ -31,6 +32,10 @@ def parse_arguments(argv):
     time.add_argument("--joint", type=int, metavar="N", help="joint number, 1-based")
     time.add_argument("--window", type=float, nargs=2, metavar=("T0", "T1"),
                       help="time window (s)")
+    time.add_argument("--config", action="append", metavar="ESTIMATOR[:NAME=VALUE;...]",
+                      help="show this kept configuration (repeatable), e.g. kalman:q=0.01; "
+                           "default: all kept, or each estimator's most precise when a cell "
+                           f"keeps more than {MAX_SHOWN}")
     time.add_argument("--all-kept", action="store_true",
                       help="one time plot per kept scenario x rate x sensor (its lowest seed, "
                            "or --seed) instead of one")
@@ -51,6 +56,8 @@ def run(argv):
         # Options are checked before anything is drawn, so a typo costs no time.
         cells = select_time_cells(folder, args.scenario, args.rate, args.sensor, args.seed,
                                   args.all_kept)
+        for cell in cells:
+            choose_configs(folder, cell, args.config)
     except RunFolderError as error:
         _note("error", error)
         return 1

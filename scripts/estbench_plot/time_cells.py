@@ -18,6 +18,7 @@ class TimeCell:
         self.sensor = sensor
         self.seed = seed
         self.files = files
+        self.selection_note = ""  # set by time_configs.choose_configs
 
     def describe(self):
         return (f"scenario '{self.scenario}', {format_rate(self.rate_hz)} Hz, sensor "

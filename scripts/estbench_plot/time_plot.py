@@ -14,7 +14,7 @@ from .configurations import sort_configs
 from .errors import RunFolderError
 from .naming import figure_name
 from .run_folder import format_rate, read_kinematic_file
-from .style import FIGURE_WIDTH_IN, TRUTH_COLOR, legend_columns, save_figure
+from .style import FIGURE_WIDTH_IN, LINESTYLES, TRUTH_COLOR, legend_columns, save_figure
 
 DEFAULT_WINDOW_S = 2.5
 HOW_TO_READ = (
@@ -23,10 +23,10 @@ HOW_TO_READ = (
     "report variances. Each axis is scaled to the truth and the bulk of the estimates (at most "
     "four times the truth's span), so one noisy estimator cannot flatten the others; faded "
     "lines run partly off scale, and the legend says where.")
-QUANTITIES = (  # (column prefix, row title, y label)
-    ("q", "Position", "position (rad)"),
-    ("qd", "Velocity", "velocity (rad/s)"),
-    ("qdd", "Acceleration", "acceleration (rad/s²)"),
+QUANTITIES = (  # (column prefix, row title, y label, short name for the legend)
+    ("q", "Position", "position (rad)", "pos."),
+    ("qd", "Velocity", "velocity (rad/s)", "vel."),
+    ("qdd", "Acceleration", "acceleration (rad/s²)", "acc."),
 )
 
 
@@ -79,7 +79,7 @@ def _row_layout(truth, truth_mask, estimates, prefix, joint):
     estimate cannot hide the rest); the estimates that run partly off scale (over 1.5 % of
     their samples outside: more than the percentiles the limits leave out, so only estimates
     the cap cut off); and, of those, the ones drawn faded: those whose typical error is over a
-    quarter of the axis range (noise, not a short transient)."""
+    tenth of the axis range (noise, not a short transient)."""
     truth_values = truth.values[prefix][truth_mask, joint]
     series = [data.values[prefix][mask, joint] for _, data, mask in estimates]
     low, high = _y_limits(truth_values, series)
@@ -90,10 +90,21 @@ def _row_layout(truth, truth_mask, estimates, prefix, joint):
         finite = values[np.isfinite(values)]
         if finite.size and np.mean((finite < low) | (finite > high)) > 0.015:
             beyond.add(n)
-            if errors[n] > 0.25 * (high - low):
+            if errors[n] > 0.1 * (high - low):
                 faded.add(n)
     order = sorted(range(len(estimates)), key=lambda n: (-errors[n], n))
     return {"limits": (low, high), "order": order, "beyond": beyond, "faded": faded}
+
+
+def _linestyles(configs):
+    """Solid for the first configuration shown of each estimator, then dashed, dotted...:
+    colours stay those of the whole run, line styles count only what this figure shows."""
+    seen, styles = {}, {}
+    for config in configs:
+        rank = seen.get(config[0], 0)
+        styles[config] = LINESTYLES[rank % len(LINESTYLES)]
+        seen[config[0]] = rank + 1
+    return styles
 
 
 def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=None):
@@ -126,13 +137,14 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
                                  f"(the file covers [{data.t[0]:g}, {data.t[-1]:g}] s)")
         estimates.append((config, data, mask))
 
-    rows = [_row_layout(truth, truth_mask, estimates, prefix, j) for prefix, _, _ in QUANTITIES]
+    rows = [_row_layout(truth, truth_mask, estimates, prefix, j) for prefix, _, _, _ in QUANTITIES]
+    linestyle = _linestyles([config for config, _, _ in estimates])
     off_scale = {}  # config -> the rows where it runs partly off scale
-    for (_, row_title, _), row in zip(QUANTITIES, rows):
+    for (_, _, _, short), row in zip(QUANTITIES, rows):
         for n in row["beyond"]:
-            off_scale.setdefault(estimates[n][0], []).append(row_title.lower())
+            off_scale.setdefault(estimates[n][0], []).append(short)
     has_band = any(data.variances[prefix] is not None
-                   for _, data, _ in estimates for prefix, _, _ in QUANTITIES)
+                   for _, data, _ in estimates for prefix, _, _, _ in QUANTITIES)
 
     handles = [Line2D([], [], color=TRUTH_COLOR, linewidth=1.6, label="truth")]
     for config, _, _ in estimates:
@@ -140,14 +152,14 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
         if config in off_scale:
             label += f" (off scale: {', '.join(off_scale[config])})"
         handles.append(Line2D([], [], color=styles.color(config),
-                              linestyle=styles.linestyle(config), linewidth=1.4, label=label))
+                              linestyle=linestyle[config], linewidth=1.4, label=label))
     if has_band:
         handles.append(Patch(facecolor="#999999", alpha=0.35, label="±3σ band"))
     ncol = legend_columns([h.get_label() for h in handles])
     legend_rows = math.ceil(len(handles) / ncol)
     height_in = 8.4 + 0.22 * legend_rows
     figure, axes = plt.subplots(3, 1, sharex=True, figsize=(FIGURE_WIDTH_IN, height_in))
-    for axis, (prefix, row_title, y_label), row in zip(axes, QUANTITIES, rows):
+    for axis, (prefix, row_title, y_label, _), row in zip(axes, QUANTITIES, rows):
         for layer, n in enumerate(row["order"]):
             config, data, mask = estimates[n]
             t, values = data.t[mask], data.values[prefix][mask, j]
@@ -158,8 +170,8 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
                 axis.fill_between(t, values - sigma3, values + sigma3, color=color, alpha=0.18,
                                   linewidth=0, zorder=1)
             faded = n in row["faded"]
-            axis.plot(t, values, color=color, linestyle=styles.linestyle(config),
-                      linewidth=0.8 if faded else 1.2, alpha=0.55 if faded else 1.0,
+            axis.plot(t, values, color=color, linestyle=linestyle[config],
+                      linewidth=0.6 if faded else 1.2, alpha=0.4 if faded else 1.0,
                       zorder=2 + 0.01 * layer)
         axis.plot(truth.t[truth_mask], truth.values[prefix][truth_mask, j], color=TRUTH_COLOR,
                   linewidth=1.6, zorder=3)
@@ -184,7 +196,7 @@ def make_time_figure(run, cell, styles, labels, figures_dir, joint=None, window=
     why_joint = "chosen with --joint" if joint is not None else "the joint that moves most here"
     banded = [labels.get(c, c[0]) for c, d, _ in estimates if d.variances["qd"] is not None]
     caption = (f"Joint {chosen_joint} ({why_joint}) of {cell.describe()}, "
-               f"t = {t0:g} to {t1:g} s. ")
+               f"t = {t0:g} to {t1:g} s. ") + cell.selection_note
     caption += (f"±3σ bands: {', '.join(banded)}. " if banded
                 else "No estimator here reports variances. ")
     if off_scale:

@@ -118,10 +118,16 @@ class MissingData(unittest.TestCase):
         self.assertIn("estimates/toy_sine_50hz_uniform_seed1_finite_difference.csv:5: column "
                       "'q1'", report)
 
+    def test_unknown_config(self):
+        folder = scratch_copy(self)
+        self.assert_fails([folder, "--config", "foaw_endfit"], "--config 'foaw_endfit': no kept "
+                          "configuration matches in scenario 'toy_sine', 50 Hz")
+
     def test_truth_missing_for_the_time_plot(self):
         folder = scratch_copy(self)
         os.remove(os.path.join(folder, "truth", "toy_sine.csv"))
-        self.assert_fails([folder], "truth/toy_sine.csv: missing; expected the truth of "
+        self.assert_fails([folder, "--time-plots-only"], "truth/toy_sine.csv: missing; "
+                          "expected the truth of "
                           "scenario 'toy_sine'")
 
 
