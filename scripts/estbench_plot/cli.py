@@ -6,7 +6,6 @@ import argparse
 import os
 import sys
 
-from .configurations import config_labels
 from .errors import RunFolderError
 from .run_folder import RunFolder, format_rate
 from .time_cells import select_time_cells
@@ -79,7 +78,7 @@ def run(argv):
     os.makedirs(figures_dir, exist_ok=True)
     configs = folder.configs()
     styles = ConfigStyles(configs)
-    labels = config_labels(configs)
+    labels = folder.labels
 
     # Each figure is drawn on its own: a bad estimates file costs its time plot, not the rest.
     time_figures = []

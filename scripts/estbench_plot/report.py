@@ -55,14 +55,14 @@ def _as_int(text):
 
 
 def _leaderboard_table(run, cell):
-    header = ["rank", "estimator", "parameters", "causal", "velocity RMSE (rad/s)",
+    header = ["rank", "configuration", "causal", "velocity RMSE (rad/s)",
               "acceleration RMSE (rad/s²)", "velocity delay (ms)", "acceleration delay (ms)",
               "velocity within 3σ", "ns / joint-sample", "runs (failed)"]
     rows = []
     for row in _leaderboard_rows(run, cell):
         config = (row["estimator"], row["params"])
         rows.append([
-            row["rank"], row["estimator"], row["params"] or "–",
+            row["rank"], _label(run, config),
             "yes" if run.is_causal(config) else "no",
             _mean_ci(row["vel_rmse_mean"], row["vel_rmse_ci95"]),
             _mean_ci(row["acc_rmse_mean"], row["acc_rmse_ci95"]),
@@ -82,8 +82,14 @@ def _best(rows, metric, run, causal):
     return min(pool, key=lambda r: (r[metric], r["estimator"], r["params"]))
 
 
-def _config_text(row):
-    return row["estimator"] + (f" ({row['params']})" if row["params"] else "")
+def _label(run, config):
+    """The short name the figures use ('kalman q=0.01'); the Configurations table maps it to
+    the full parameters."""
+    return run.labels.get(config, config[0] + (f" ({config[1]})" if config[1] else ""))
+
+
+def _config_text(run, row):
+    return _label(run, (row["estimator"], row["params"]))
 
 
 def _winners_table(run):
@@ -100,37 +106,54 @@ def _winners_table(run):
                 continue
             rows.append([
                 scenario, sensor, format_rate(rate),
-                _config_text(vel) if vel else "–",
+                _config_text(run, vel) if vel else "–",
                 _mean_ci(vel["vel_rmse_mean"], vel["vel_rmse_ci95"]) if vel else "–",
-                _config_text(acc) if acc else "–",
+                _config_text(run, acc) if acc else "–",
                 _mean_ci(acc["acc_rmse_mean"], acc["acc_rmse_ci95"]) if acc else "–",
             ])
     return _table(header, rows)
 
 
+def _configurations_section(run):
+    lines = ["## Configurations", "",
+             "The names used in the tables and figures, and the full parameters of each.", ""]
+    rows = [[_label(run, config), config[0], config[1] or "–",
+             "yes" if run.is_causal(config) else "no"] for config in sort_configs(run.configs())]
+    return lines + _table(["name", "plugin", "parameters", "causal"], rows)
+
+
 def _runs_section(run):
-    statuses = Counter(s.strip() for s in run.runs.columns["status"])
-    total = len(run.runs)
-    ok = statuses.get("ok", 0)
+    """A run is one configuration on one scenario, rate, sensor and seed; runs.csv has a row
+    per joint of it, all with the run's status."""
+    cols = run.runs.columns
+    status_of = OrderedDict()
+    for i in range(len(run.runs)):
+        key = (cols["estimator"][i], cols["params"][i], cols["scenario"][i], cols["rate_hz"][i],
+               cols["sensor"][i], int(cols["seed"][i]))
+        status = cols["status"][i].strip()
+        if status_of.get(key, "ok") == "ok":  # a failed joint row marks the run failed
+            status_of[key] = status
+    statuses = Counter(status_of.values())
     others = ", ".join(f"{count} {status}" for status, count in sorted(statuses.items())
                        if status != "ok")
     lines = ["## Runs", "",
-             f"{total} runs (configuration × scenario × rate × sensor × seed × joint, one row "
-             f"each in [runs.csv](runs.csv)): {ok} ok" + (f", {others}." if others else ".")]
+             f"{len(status_of)} runs (configuration × scenario × rate × sensor × seed; one row "
+             f"per joint in [runs.csv](runs.csv), {len(run.runs)} rows): "
+             f"{statuses.get('ok', 0)} ok" + (f", {others}." if others else ".")]
     failures = run.failures()
     if failures:
         grouped = OrderedDict()
         for config, cell, seed, joint, status, message in failures:
-            key = (config, cell, status)
-            entry = grouped.setdefault(key, {"count": 0, "message": message})
-            entry["count"] += 1
+            entry = grouped.setdefault((config, cell, status), {"seeds": set(), "message": message})
+            entry["seeds"].add(seed)
         lines += ["", "Runs that did not succeed (their metrics are left out of every mean and "
                   "figure):", ""]
-        rows = [[config[0], config[1] or "–", cell[0], format_rate(cell[1]), cell[2], status,
-                 entry["count"], entry["message"] or "–"]
+        rows = [[_label(run, config), cell[0], format_rate(cell[1]), cell[2], status,
+                 ", ".join(str(seed) for seed in sorted(entry["seeds"])),
+                 entry["message"] or "–"]
                 for (config, cell, status), entry in grouped.items()]
-        lines += _table(["estimator", "parameters", "scenario", "rate (Hz)", "sensor", "status",
-                         "runs", "first message"], rows)
+        lines += _table(["configuration", "scenario", "rate (Hz)", "sensor", "status", "seeds",
+                         "first message"], rows)
     return lines
 
 
@@ -242,9 +265,8 @@ def write_report(run, figure_sections, problems, path):
     name = os.path.basename(os.path.normpath(run.directory))
     lines = [f"# estbench results: {name}", "",
              "Written by `scripts/plot_results.py` from the files of this run folder; "
-             "docs/figures.md explains each figure. Configurations: "
-             + ", ".join(f"{c[0]} ({c[1]})" if c[1] else c[0] for c in sort_configs(run.configs()))
-             + ".", ""]
+             "docs/figures.md explains each figure.", ""]
+    lines += _configurations_section(run) + [""]
     lines += _runs_section(run) + [""]
     lines += _winners_section(run) + [""]
     lines += _figures_section(figure_sections) + [""]

@@ -9,7 +9,7 @@ from collections import OrderedDict
 
 import numpy as np
 
-from .configurations import parse_params, sort_configs
+from .configurations import config_labels, parse_params, sort_configs
 from .errors import RunFolderError
 from .tables import read_header, read_table
 
@@ -121,6 +121,8 @@ class RunFolder:
         self._read_leaderboard()
         self._read_index()
         self.provenance = self._read_json("provenance.json", required=False)
+        # Short names ('kalman q=0.01') used by every table and figure.
+        self.labels = config_labels(self.configs())
         self.benchmarks = self._read_json("benchmarks.json", required=False, warn=False)
 
     # ---- files -------------------------------------------------------------------------

@@ -57,10 +57,15 @@ class DefaultRun(unittest.TestCase):
                         "## Leaderboard", "## Google Benchmark", "## Provenance"):
             self.assertIn(heading, report)
         # The failed runs are reported with their status and message.
-        self.assertIn("| sometimes_crashes | – | toy_sine | 100 | uniform | crashed | 3 | "
+        self.assertIn("96 runs (configuration × scenario × rate × sensor × seed; one row per "
+                      "joint in [runs.csv](runs.csv), 288 rows): 92 ok, 4 crashed.", report)
+        self.assertIn("| sometimes_crashes | toy_sine | 100 | uniform | crashed | 2 | "
                       "worker exited on signal 11 (SIGSEGV) |", report)
+        # Short names in the tables, the full parameters in the Configurations table.
+        self.assertIn("| kalman q=0.1 | kalman | q=0.1;continuous=0 | yes |", report)
+        self.assertIn("| central_difference | central_difference | – | no |", report)
         # The leaderboard's first row at 50 Hz, as leaderboard.csv has it.
-        self.assertRegex(report, r"\| 1 \| kalman \| q=0\.1;continuous=0 \| yes \| 0\.275 ± ")
+        self.assertRegex(report, r"\| 1 \| kalman q=0\.1 \| yes \| 0\.275 ± ")
         self.assertIn("- host.cpu: `fixture host (costs are made-up constants)`", report)
 
     def test_same_bytes_when_run_again(self):
