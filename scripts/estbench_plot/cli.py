@@ -123,9 +123,25 @@ def run(argv):
     ]
     report_path = folder.path("report.md")
     write_report(folder, sections, problems + errors, report_path)
-    count = sum(len(section["entries"]) for section in sections)
-    print(f"{PROGRAM}: wrote {count} figures to {figures_dir} and {report_path}")
+    written = {entry["file"] for section in sections for entry in section["entries"]}
+    removed = remove_stale_figures(figures_dir, written)
+    print(f"{PROGRAM}: wrote {len(written)} figures to {figures_dir} and {report_path}"
+          + (f"; removed {removed} stale figures of earlier calls" if removed else ""))
     return 1 if errors else 0
+
+
+FIGURE_PREFIXES = ("time_", "tradeoff_", "rates_")
+
+
+def remove_stale_figures(figures_dir, written):
+    """figures/ belongs to this script: after a full call it holds what report.md shows, and
+    no figure of an earlier call on other data. Other files there are left alone."""
+    removed = 0
+    for name in sorted(os.listdir(figures_dir)):
+        if name.endswith(".png") and name.startswith(FIGURE_PREFIXES) and name not in written:
+            os.remove(os.path.join(figures_dir, name))
+            removed += 1
+    return removed
 
 
 def main():

@@ -24,6 +24,11 @@ class DefaultRun(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.folder = scratch_copy(cls)
+        # A figure of an earlier call on other data, and a file that is not a figure.
+        os.makedirs(os.path.join(cls.folder, "figures"))
+        for name in ("tradeoff_gone_50hz_old.png", "notes.txt"):
+            with open(os.path.join(cls.folder, "figures", name), "w") as stream:
+                stream.write("earlier")
         cls.status, cls.out, cls.err = run_plot(cls.folder)
 
     def test_writes_every_figure_and_the_report(self):
@@ -45,6 +50,12 @@ class DefaultRun(unittest.TestCase):
             self.assertEqual(width, 1200, name)  # 8 in at 150 dpi: shown at ~800 px
             self.assertGreater(height, 400, name)
         self.assertIn("wrote 13 figures", self.out)
+
+    def test_stale_figures_go_and_other_files_stay(self):
+        self.assertIn("removed 1 stale figures of earlier calls", self.out)
+        self.assertFalse(os.path.exists(os.path.join(self.folder, "figures",
+                                                     "tradeoff_gone_50hz_old.png")))
+        self.assertTrue(os.path.exists(os.path.join(self.folder, "figures", "notes.txt")))
 
     def test_report_links_every_figure_and_holds_the_tables(self):
         with open(os.path.join(self.folder, "report.md"), encoding="utf-8") as stream:
