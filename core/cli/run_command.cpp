@@ -2,6 +2,7 @@
 #include "cli/command_line_text.hpp"
 #include "cli/commands.hpp"
 #include "matrix/shard.hpp"
+#include "runner/huge_pages.hpp"
 #include "runner/matrix_runner.hpp"
 
 #include <spdlog/spdlog.h>
@@ -21,6 +22,7 @@ struct RunCommandOptions {
     std::size_t jobs = 0;
     std::string shard = "1/1";
     bool resume = false;
+    bool truth_only = false;
     std::string cache_dir;
     PluginFolderOption plugins;
 };
@@ -47,9 +49,13 @@ void register_run_command(CLI::App& app, CommandAction& action) {
     command->add_option("--cache-dir", options->cache_dir,
                         "Folder of the truth cache (default: <run folder>/cache); may be shared "
                         "by several run folders");
+    command->add_flag("--truth-only", options->truth_only,
+                      "Only simulate and cache the truth of the (shard's) scenarios, then stop: "
+                      "warms a shared --cache-dir before the shards of a cluster run start");
     add_plugin_folder_option(*command, options->plugins);
     command->callback([&action, options] {
         action = [options] {
+            reexec_with_huge_page_heap();  // once, before anything is written; see huge_pages.hpp
             MatrixRunOptions run;
             run.matrix_file = options->matrix_file;
             run.output_dir = options->output_dir;
@@ -60,7 +66,12 @@ void register_run_command(CLI::App& app, CommandAction& action) {
             run.cache_dir = options->cache_dir;
             run.command_line = command_line_text();
             run.progress_bar = ::isatty(STDERR_FILENO) == 1;
+            run.truth_only = options->truth_only;
             const MatrixRunSummary summary = run_matrix(run);
+            if (run.truth_only) {
+                spdlog::info("truth cached in {:.1f} s", summary.wall_time_s);
+                return 0;
+            }
             std::string statuses;
             for (const auto& [status, n] : summary.aggregation.by_status)
                 statuses += (statuses.empty() ? "" : ", ") + std::to_string(n) + " " + status;

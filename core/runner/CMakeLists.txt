@@ -17,7 +17,8 @@ add_library(estbench_runner STATIC
   host_facts.cpp
   aggregation.cpp
   matrix_runner.cpp
-  shard_merge.cpp)
+  shard_merge.cpp
+  huge_pages.cpp)
 target_include_directories(estbench_runner PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_runner
   PUBLIC estbench_matrix estbench_results estbench_report estbench_plugin_host

@@ -384,6 +384,18 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     const fs::path cache_dir = options.cache_dir.empty() ? run_folder::default_cache_dir(dir) : options.cache_dir;
     const std::size_t jobs = options.jobs > 0 ? options.jobs
                                               : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    if (options.truth_only) {
+        std::set<std::size_t> scenarios;
+        for (const PlannedRun& run : plan.runs)
+            if (options.shard.contains_cell(run.cell)) scenarios.insert(plan.cell_of(run).scenario);
+        ProgressReporter progress(0, 0, options.progress_bar);
+        Scheduler scheduler(plan, dir, cache_dir, jobs, progress, {}, {});
+        scheduler.request_truths(scenarios);
+        scheduler.run();
+        progress.finish();
+        summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return summary;
+    }
     prepare_folder(options, plan, dir, plan_csv_text(plan.runs));
 
     // This shard's runs, those already done, and what the rest needs.

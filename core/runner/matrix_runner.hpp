@@ -32,6 +32,9 @@ struct MatrixRunOptions {
     std::filesystem::path cache_dir;   // truth cache; empty: <output_dir>/cache
     std::string command_line;          // for provenance.json
     bool progress_bar = false;         // draw a bar (stderr is a terminal) instead of log lines
+    // Only simulate (and cache) the truth of the shard's scenarios, then stop: warms a shared
+    // --cache-dir before the shards of a cluster run start. Writes nothing into output_dir.
+    bool truth_only = false;
 };
 
 struct MatrixRunSummary {

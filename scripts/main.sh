@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, runs the default scenario matrix from scratch
+# (truth included) into results/default, and draws its figures and report.
+# To finish an interrupted run without starting over:
+#   build/bin/estbench run scenarios/default_matrix.yaml -o results/default --resume
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install_deps.sh
+scripts/build.sh
+
+out=results/default
+# A fresh run: the previous run's state (per-run results, plan, kept estimates, truth cache)
+# goes; the committed tables are rewritten by the run.
+rm -rf "$out/runs" "$out/estimates" "$out/truth" "$out/cache" \
+       "$out/plan.csv" "$out/shard.txt" "$out/matrix.yaml"
+start=$(date +%s)
+build/bin/estbench run scenarios/default_matrix.yaml -o "$out"
+echo "main: default matrix done in $(( $(date +%s) - start )) s (truth included)"
+
+if [ -f scripts/plot_results.py ]; then
+  python3 scripts/plot_results.py "$out"
+fi
