@@ -1,6 +1,7 @@
 // estbench: benchmark harness for joint velocity and acceleration estimators.
 #include "cli/commands.hpp"
 
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <exception>
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
+    // Logs and errors go to stderr, so stdout carries only a command's own output.
+    spdlog::set_default_logger(spdlog::stderr_color_mt("estbench"));
     spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
     spdlog::set_pattern("[%l] %v");
     try {
