@@ -114,10 +114,13 @@ std::string provenance_json_text(const Provenance& p) {
     top.number("wall_time_s", p.wall_time_s);
     JsonObject timing(2);
     timing.raw("host_dependent_columns", text_array(p.host_dependent_columns, 4));
+    timing.number("clock_overhead_ns_per_update", p.clock_overhead_ns);
     timing.text("note",
                 "CPU cost columns (ns_*) are measured on this host inside worker processes that "
                 "share its cores; they differ between runs and compare only within one run "
-                "folder. Every other column depends only on the inputs and seeds.");
+                "folder. Each timed update includes about clock_overhead_ns_per_update of the clock's own "
+                "cost (divide by the joint count for a joint-sample). Every other column depends "
+                "only on the inputs and seeds.");
     top.raw("timing", timing.str());
     if (!p.merged_from.empty()) {
         top.raw("merged_from", text_array(p.merged_from, 2));

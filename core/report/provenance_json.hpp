@@ -46,6 +46,7 @@ struct Provenance {
     std::size_t runs_missing = 0;   // planned but without a result
     double wall_time_s = 0.0;       // of this command
     std::vector<std::string> host_dependent_columns;
+    double clock_overhead_ns = 0.0;  // median gap of two back-to-back steady_clock reads (ns)
     std::vector<std::string> merged_from;           // `estbench leaderboard` inputs
     std::vector<std::string> merged_provenance_json;  // their provenance.json texts, verbatim
 };

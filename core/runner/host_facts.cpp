@@ -1,11 +1,13 @@
 #include "runner/host_facts.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -94,6 +96,18 @@ BuildAndHost build_and_host() {
     facts.host_cpu = cpu_model();
     facts.logical_cpus = std::thread::hardware_concurrency();
     return facts;
+}
+
+double steady_clock_overhead_ns() {
+    constexpr int kPairs = 10001;
+    std::vector<double> gaps(kPairs);
+    for (double& gap : gaps) {
+        const auto a = std::chrono::steady_clock::now();
+        const auto b = std::chrono::steady_clock::now();
+        gap = std::chrono::duration<double, std::nano>(b - a).count();
+    }
+    std::nth_element(gaps.begin(), gaps.begin() + kPairs / 2, gaps.end());
+    return gaps[kPairs / 2];
 }
 
 std::string utc_now_iso8601() {

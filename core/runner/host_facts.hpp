@@ -20,6 +20,10 @@ struct BuildAndHost {
 
 BuildAndHost build_and_host();
 
+// The median time between two back-to-back steady_clock::now() calls (ns): what the per-update
+// timing adds to every update it measures (tens of ns on a VM with kvm-clock). For provenance.
+double steady_clock_overhead_ns();
+
 // Now, as "2026-11-01T12:34:56Z".
 std::string utc_now_iso8601();
 

@@ -363,6 +363,7 @@ Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& pl
         p.scenarios.push_back({s.name, s.file.string(), s.content_hash});
     for (const MetricColumn& c : metric_columns())
         if (c.host_dependent) p.host_dependent_columns.emplace_back(c.name);
+    p.clock_overhead_ns = steady_clock_overhead_ns();
     return p;
 }
 

@@ -126,6 +126,7 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
     p.runs_by_status = summary.aggregation.by_status;
     for (const MetricColumn& c : metric_columns())
         if (c.host_dependent) p.host_dependent_columns.emplace_back(c.name);
+    p.clock_overhead_ns = steady_clock_overhead_ns();
     for (const fs::path& source : options.sources) {
         p.merged_from.push_back(source.string());
         const fs::path file = run_folder::provenance_json(source);

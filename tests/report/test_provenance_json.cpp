@@ -51,6 +51,7 @@ TEST(ProvenanceJson, ReadsBackWithEveryField) {
     EXPECT_EQ(tree.get<int>("runs.planned"), 11);
     EXPECT_EQ(tree.get_child("timing.host_dependent_columns").size(), 3u);
     EXPECT_NE(tree.get<std::string>("timing.note").find("host"), std::string::npos);
+    EXPECT_EQ(tree.get<double>("timing.clock_overhead_ns_per_update"), 0.0);
     EXPECT_EQ(tree.get_child("merged_provenance").front().second.get<std::string>("tool"), "estbench");
 }
 
