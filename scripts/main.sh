@@ -18,5 +18,6 @@ build/bin/estbench run scenarios/default_matrix.yaml -o "$out"
 echo "main: default matrix done in $(( $(date +%s) - start )) s (truth included)"
 
 if [ -f scripts/plot_results.py ]; then
-  python3 scripts/plot_results.py "$out"
+  # Debian's python3, which has python3-matplotlib and python3-numpy (a PATH python may not).
+  /usr/bin/python3 scripts/plot_results.py "$out"
 fi
