@@ -18,7 +18,8 @@ add_library(estbench_runner STATIC
   aggregation.cpp
   matrix_runner.cpp
   shard_merge.cpp
-  huge_pages.cpp)
+  huge_pages.cpp
+  folder_lock.cpp)
 target_include_directories(estbench_runner PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_runner
   PUBLIC estbench_matrix estbench_results estbench_report estbench_plugin_host

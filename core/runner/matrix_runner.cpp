@@ -13,6 +13,7 @@
 #include "results/run_folder_reader.hpp"
 #include "runner/cell_worker.hpp"
 #include "runner/child_process.hpp"
+#include "runner/folder_lock.hpp"
 #include "runner/host_facts.hpp"
 #include "runner/matrix_plan.hpp"
 #include "runner/progress.hpp"
@@ -126,6 +127,9 @@ public:
 
     std::size_t executed() const { return executed_; }
 
+    // A descriptor the worker processes must not hold (the run folder's lock).
+    void close_in_workers(int fd) { inherited_fds_.push_back(fd); }
+
     void run() {
         while (!truth_queue_.empty() || !cell_queue_.empty() || !running_.empty()) {
             start_what_we_can();
@@ -148,7 +152,7 @@ private:
     };
 
     std::vector<int> open_fds() const {
-        std::vector<int> fds;
+        std::vector<int> fds = inherited_fds_;
         for (const Running& r : running_)
             if (r.child.fd() >= 0) fds.push_back(r.child.fd());
         return fds;
@@ -326,6 +330,7 @@ private:
     std::vector<std::size_t> truth_queue_;
     std::vector<std::size_t> cell_queue_;
     std::list<Running> running_;
+    std::vector<int> inherited_fds_;
     std::size_t executed_ = 0;
 };
 
@@ -397,6 +402,7 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
         summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return summary;
     }
+    const FolderLock lock(dir);
     prepare_folder(options, plan, dir, plan_csv_text(plan.runs));
 
     // This shard's runs, those already done, and what the rest needs.
@@ -444,6 +450,7 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     ProgressReporter progress(pending, pending_by_cell.size(), options.progress_bar);
     {
         Scheduler scheduler(plan, dir, cache_dir, jobs, progress, pending_by_cell, kept_scenarios);
+        scheduler.close_in_workers(lock.fd());
         scheduler.request_truths(truths_needed);
         scheduler.run();
         summary.runs_executed = scheduler.executed();

@@ -5,6 +5,7 @@
 #include "report/provenance_json.hpp"
 #include "results/run_folder.hpp"
 #include "results/run_folder_reader.hpp"
+#include "runner/folder_lock.hpp"
 #include "runner/host_facts.hpp"
 
 #include <algorithm>
@@ -54,10 +55,11 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
     const fs::path out = options.output_dir.empty() ? options.sources.front() : options.output_dir;
 
     const fs::path first_plan = run_folder::plan_file(options.sources.front());
-    std::error_code error;
-    if (!fs::exists(first_plan, error))
+    if (!fs::exists(first_plan))
         throw RunFolderError(options.sources.front().string() +
                              " is not a run folder of `estbench run` (it has no plan.csv)");
+    const FolderLock lock(out);
+    std::error_code error;
     const std::string plan_text = read_text(first_plan);
     const std::vector<PlannedRun> plan = read_plan(first_plan);
     std::vector<bool> expected(plan.size(), false);

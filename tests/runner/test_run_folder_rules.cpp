@@ -3,6 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+extern char** environ;
+
 namespace estbench {
 namespace {
 
@@ -25,6 +33,34 @@ TEST(RunFolderRules, AFolderWithARunNeedsResume) {
     const CliResult resumed = run_cli("run " + matrix + " -o " + shell_quoted(dir / "out") + " --resume");
     EXPECT_EQ(resumed.exit_status, 0) << resumed.output;
     EXPECT_NE(resumed.output.find("0 to run"), std::string::npos) << resumed.output;
+}
+
+TEST(RunFolderRules, OneProcessAtATimePerFolder) {
+    ScratchDir dir;
+    // A run that takes a while: a plugin that hangs until the 1.5 s limit.
+    const auto matrix = dir.write("slow.yaml", matrix_with("estimators: [{plugin: hangs}]\nlimits: {timeout_s: 1.5}\n"));
+    std::vector<std::string> arguments{ESTBENCH_CLI, "run", matrix.string(), "-o", (dir / "out").string(),
+                                       "--plugin-dir", ESTBENCH_TEST_PLUGIN_DIR};
+    std::vector<char*> argv;
+    for (auto& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, ESTBENCH_CLI, nullptr, nullptr, argv.data(), environ), 0);
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!std::filesystem::exists(dir / "out" / "plan.csv") && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const CliResult second = run_cli("run " + shell_quoted(matrix) + " -o " + shell_quoted(dir / "out") +
+                                     " --resume --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR));
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    EXPECT_EQ(second.exit_status, 1) << second.output;
+    EXPECT_NE(second.output.find("is in use by another estbench process (pid " + std::to_string(pid) + ")"),
+              std::string::npos)
+        << second.output;
+    // Once the first has finished, the folder is free again.
+    EXPECT_EQ(run_cli("run " + shell_quoted(matrix) + " -o " + shell_quoted(dir / "out") +
+                      " --resume --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR)).exit_status, 0);
 }
 
 TEST(RunFolderRules, MatrixErrorsNameTheFileLineAndKey) {
