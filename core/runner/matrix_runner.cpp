@@ -4,7 +4,7 @@
 #include "matrix/matrix_file.hpp"
 #include "plugin_host/plugin_catalog.hpp"
 #include "report/atomic_file.hpp"
-#include "report/estimates_csv.hpp"
+#include "report/truth_csv.hpp"
 #include "report/kept_estimates.hpp"
 #include "report/number_text.hpp"
 #include "report/plan_csv.hpp"
@@ -55,6 +55,18 @@ std::string run_label(const PlannedRun& run) {
            ", seed " + std::to_string(run.seed);
 }
 
+// Temporary files of writers that were killed (a run at its time limit, a killed runner).
+void remove_temporary_files(const fs::path& dir) {
+    std::error_code error;
+    for (const fs::path& folder : {run_folder::runs_dir(dir), run_folder::estimates_dir(dir)})
+        for (const auto& entry : fs::directory_iterator(folder, error)) {
+            const std::string name = entry.path().filename().string();
+            if (name.size() > 1 && name[0] == '.' &&
+                (name.find(".tmp-") != std::string::npos || name.find(".copy") != std::string::npos))
+                fs::remove(entry.path(), error);
+        }
+}
+
 // Refuses a folder that already holds a run unless resuming; then writes the plan, a copy of
 // the matrix and the shard, and removes temporary files left by a killed run.
 void prepare_folder(const MatrixRunOptions& options, const MatrixPlan& plan, const fs::path& dir,
@@ -74,13 +86,7 @@ void prepare_folder(const MatrixRunOptions& options, const MatrixPlan& plan, con
     fs::create_directories(run_folder::runs_dir(dir));
     fs::create_directories(run_folder::estimates_dir(dir));
     fs::create_directories(run_folder::truth_dir(dir));
-    for (const fs::path& folder : {run_folder::runs_dir(dir), run_folder::estimates_dir(dir)})
-        for (const auto& entry : fs::directory_iterator(folder)) {
-            const std::string name = entry.path().filename().string();
-            if (name.size() > 1 && name[0] == '.' &&
-                (name.find(".tmp-") != std::string::npos || name.find(".copy") != std::string::npos))
-                fs::remove(entry.path(), error);
-        }
+    remove_temporary_files(dir);
     write_file_atomically(run_folder::matrix_copy(dir), read_text(plan.matrix.file));
     write_file_atomically(run_folder::plan_file(dir), plan_text);
     write_file_atomically(run_folder::shard_file(dir), options.shard.text() + "\n");
@@ -280,7 +286,7 @@ private:
         const KeepRule& keep = plan_.matrix.keep;
         const double truth_rate = plan_.matrix.truth_rate_hz;
         const auto stride = static_cast<std::size_t>(std::max(1.0, std::ceil(truth_rate / 1000.0 - 1e-9)));
-        write_estimates_csv(run_folder::truth_window_file(dir_, plan_.scenarios[s].name),
+        write_truth_csv(run_folder::truth_window_file(dir_, plan_.scenarios[s].name),
                             slice_window(truths_[s].truth, {keep.window_begin_s, keep.window_end_s}, stride));
     }
 
@@ -435,12 +441,11 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
             truths_needed.insert(s);
 
     const std::size_t pending = summary.runs_in_shard - summary.runs_already_done;
+    std::size_t cells_in_shard = 0;
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) cells_in_shard += options.shard.contains_cell(c) ? 1 : 0;
     spdlog::info("matrix '{}': {} runs in {} cells{}; {} to run with {} worker process{}{}",
                  matrix.name, summary.runs_in_shard,
-                 std::count_if(plan.cells.begin(), plan.cells.end(),
-                               [&, c = std::size_t{0}](const CellKey&) mutable {
-                                   return options.shard.contains_cell(c++);
-                               }),
+                 cells_in_shard,
                  options.shard.is_whole() ? "" : " (shard " + options.shard.text() + ")", pending,
                  jobs, jobs == 1 ? "" : "es",
                  summary.runs_already_done > 0
@@ -456,6 +461,7 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
         summary.runs_executed = scheduler.executed();
     }
     progress.finish();
+    remove_temporary_files(dir);
 
     summary.aggregation = aggregate_results(plan.runs, expected, {dir}, dir);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
