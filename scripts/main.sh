@@ -17,6 +17,10 @@ start=$(date +%s)
 build/bin/estbench run scenarios/default_matrix.yaml -o "$out"
 echo "main: default matrix done in $(( $(date +%s) - start )) s (truth included)"
 
+# Each plugin's Google Benchmark figure, for the report beside the per-run CPU cost.
+build/bin/benchmarks/estimator_benchmarks --benchmark_min_time=0.2 \
+  --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json > /dev/null
+
 if [ -f scripts/plot_results.py ]; then
   # Debian's python3, which has python3-matplotlib and python3-numpy (a PATH python may not).
   /usr/bin/python3 scripts/plot_results.py "$out"
