@@ -8,12 +8,24 @@
 
 namespace estbench::test {
 
-// A file <tmp>/estbench-matrix-<pid>/<name> holding `text`; removed with its folder at exit
-// of the fixture that owns it.
+// The folder of this test process's matrix files, removed when the process exits.
+inline const std::filesystem::path& matrix_test_folder() {
+    struct Folder {
+        std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("estbench-matrix-" + std::to_string(::getpid()));
+        Folder() { std::filesystem::create_directories(path); }
+        ~Folder() {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    };
+    static const Folder folder;
+    return folder.path;
+}
+
+// A file <tmp>/estbench-matrix-<pid>/<name> holding `text`.
 inline std::filesystem::path write_matrix_file(const std::string& name, const std::string& text) {
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("estbench-matrix-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder);
+    const auto& folder = matrix_test_folder();
     const auto file = folder / name;
     std::ofstream(file) << text;
     return file;
