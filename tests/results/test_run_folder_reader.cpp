@@ -4,6 +4,7 @@
 #include "report/runs_csv.hpp"
 #include "results/run_folder.hpp"
 #include "results/run_folder_reader.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,18 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("estbench-reader-" + std::to_string(::getpid()));
-    fs::create_directories(dir / "runs");
-    return dir / name;
-}
+using testing::ScratchDir;
 
 TEST(RunFolderReader, PlanRoundTrips) {
+    ScratchDir dir;
     std::vector<PlannedRun> plan(2);
     plan[0] = {0, "0123456789abcdef", 0, "kalman", "1.0.0", "q=0.01;continuous=0", true,
                "toy", 50, "paper", 1, 6, true};
     plan[1] = {1, "fedcba9876543210", 0, "smoother", "2.1", "w=3", false, "toy", 1e4, "enc, v2", 7, 6, false};
-    const fs::path file = scratch("plan.csv");
+    const fs::path file = dir / "plan.csv";
     write_plan_csv(file, plan);
     const auto back = read_plan(file);
     ASSERT_EQ(back.size(), 2u);
@@ -41,6 +39,7 @@ TEST(RunFolderReader, PlanRoundTrips) {
 }
 
 TEST(RunFolderReader, RunRowsRoundTripExactly) {
+    ScratchDir dir;
     RunRow row;
     row.estimator = "kalman";
     row.params = "q=0.01";
@@ -54,7 +53,7 @@ TEST(RunFolderReader, RunRowsRoundTripExactly) {
     row.score.vel_rmse = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits
     row.score.acc_delay_s = -1.0 / 3.0;
     row.ns_max = 1234.5;
-    const fs::path file = scratch("rows.csv");
+    const fs::path file = dir / "rows.csv";
     write_runs_csv(file, {row});
     const auto back = read_run_rows(file);
     ASSERT_EQ(back.size(), 1u);
@@ -69,7 +68,8 @@ TEST(RunFolderReader, RunRowsRoundTripExactly) {
 }
 
 TEST(RunFolderReader, MalformedFilesNameFileLineAndColumn) {
-    const fs::path file = scratch("bad_rows.csv");
+    ScratchDir dir;
+    const fs::path file = dir / "bad_rows.csv";
     std::ofstream(file) << runs_csv_header() << "\n"
                         << "kalman,,toy,50,paper,1,1,sleeping,,1,2,3,4,5,6,7,8,9,10,,,1,2,3,,\n";
     try {
@@ -86,7 +86,9 @@ TEST(RunFolderReader, MalformedFilesNameFileLineAndColumn) {
 }
 
 TEST(RunFolderReader, ResultOfAnotherRunIsRefused) {
-    const fs::path dir = scratch("").parent_path();
+    ScratchDir scratch;
+    const fs::path dir = scratch.path();
+    fs::create_directories(dir / "runs");
     PlannedRun run{0, "00000000000000aa", 0, "kalman", "1", "q=1", true, "toy", 50, "paper", 1, 1, false};
     EXPECT_FALSE(read_run_result(dir, run).has_value());
     RunRow row;
