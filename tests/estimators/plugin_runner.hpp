@@ -38,6 +38,28 @@ inline const ParameterInfo* find_parameter(const PluginInfo& info, const std::st
     return nullptr;
 }
 
+// One declared parameter as a test expects it.
+struct ExpectedParameter {
+    const char* name;
+    const char* unit;
+    double default_value, min_value, max_value;
+};
+
+// The plugin declares exactly these parameters, each with its unit, default, range and doc.
+inline void expect_declared_parameters(const PluginInfo& info,
+                                       const std::vector<ExpectedParameter>& expected) {
+    ASSERT_EQ(info.parameters.size(), expected.size());
+    for (const ExpectedParameter& e : expected) {
+        const ParameterInfo* p = find_parameter(info, e.name);
+        ASSERT_NE(p, nullptr) << e.name;
+        EXPECT_EQ(p->unit, e.unit) << e.name;
+        EXPECT_EQ(p->default_value, e.default_value) << e.name;
+        EXPECT_EQ(p->min_value, e.min_value) << e.name;
+        EXPECT_EQ(p->max_value, e.max_value) << e.name;
+        EXPECT_FALSE(p->documentation.empty()) << e.name;
+    }
+}
+
 // Samples of one or more joints: time (s), positions per joint (rad), gaps.
 struct Signal {
     std::vector<double> time_s;
@@ -60,6 +82,18 @@ struct RunOptions {
     SensorDescription sensor;
     double nominal_period_s = 0.0;  // 0 = the first time step of the signal
 };
+
+// Options with the sensor's noise bound (rad) and parameter settings.
+inline RunOptions with_bound(double bound_rad, std::map<std::string, double> settings = {}) {
+    RunOptions options;
+    options.sensor.noise_bound_rad = bound_rad;
+    options.settings = std::move(settings);
+    return options;
+}
+
+// Analytic test signals with exact derivatives.
+inline double ramp(double t) { return 0.7 + 1.3 * t; }                      // rad; 1.3 rad/s
+inline double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad; -0.7 rad/s^2
 
 inline Trace run_plugin(const std::string& id, const Signal& signal, const RunOptions& options) {
     auto plugin = built_plugin(id);

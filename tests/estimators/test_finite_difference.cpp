@@ -9,8 +9,6 @@ namespace {
 
 constexpr const char* kId = "finite_difference";
 
-double ramp(double t) { return 0.7 + 1.3 * t; }                     // rad; slope 1.3 rad/s
-double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; } // rad; 2 c2 = -0.7 rad/s^2
 double parabola_secant(double t1, double t0) { return 0.9 - 0.35 * (t1 + t0); }
 
 TEST(FiniteDifferencePlugin, DeclaresItself) {

@@ -12,38 +12,17 @@ namespace {
 
 constexpr const char* kId = "foaw_endfit";
 
-double ramp(double t) { return 0.7 + 1.3 * t; }                      // rad; 1.3 rad/s
-double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad; -0.7 rad/s^2
-
-RunOptions with_bound(double bound_rad, std::map<std::string, double> settings = {}) {
-    RunOptions options;
-    options.sensor.noise_bound_rad = bound_rad;
-    options.settings = std::move(settings);
-    return options;
-}
-
 TEST(FoawEndFitPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     const PluginInfo& info = built_plugin(kId)->info();
     EXPECT_TRUE(info.is_causal);
     EXPECT_FALSE(info.reports_variance);
     EXPECT_EQ(info.warmup_samples, 2u);
-    struct Expected { const char* name; const char* unit; double def, lo, hi; };
-    const Expected expected[] = {
+    expect_declared_parameters(info, {
         {"band", "rad", 0.0, 0.0, 100.0},
         {"window_max", "samples", 16.0, 1.0, 4096.0},
         {"acceleration_band", "rad/s", 0.0, 0.0, 1e6},
         {"algorithm", "", 0.0, 0.0, 1.0},
-    };
-    ASSERT_EQ(info.parameters.size(), std::size(expected));
-    for (const Expected& e : expected) {
-        const ParameterInfo* p = find_parameter(info, e.name);
-        ASSERT_NE(p, nullptr) << e.name;
-        EXPECT_EQ(p->unit, e.unit) << e.name;
-        EXPECT_EQ(p->default_value, e.def) << e.name;
-        EXPECT_EQ(p->min_value, e.lo) << e.name;
-        EXPECT_EQ(p->max_value, e.hi) << e.name;
-        EXPECT_FALSE(p->documentation.empty()) << e.name;
-    }
+    });
 }
 
 TEST(FoawEndFitPlugin, ExactSlopeOnNoiseFreeRamp) {

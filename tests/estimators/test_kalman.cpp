@@ -17,38 +17,22 @@ constexpr const char* kId = "kalman";
 constexpr double kPaperBound_rad = 0.026;
 
 RunOptions paper_sensor(std::map<std::string, double> settings = {}) {
-    RunOptions options;
-    options.settings = std::move(settings);
-    options.sensor.noise_bound_rad = kPaperBound_rad;
-    return options;
+    return with_bound(kPaperBound_rad, std::move(settings));
 }
-
-double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad
 
 TEST(KalmanPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     const PluginInfo& info = built_plugin(kId)->info();
     EXPECT_TRUE(info.is_causal);
     EXPECT_TRUE(info.reports_variance);
     EXPECT_EQ(info.warmup_samples, 50u);
-    struct Expected { const char* name; const char* unit; double def, lo, hi; };
-    const Expected expected[] = {
+    expect_declared_parameters(info, {
         {"q", "(rad/s^2)^2", 0.01, 0.0, 1e12},
         {"noise_model", "", 0.0, 0.0, 1.0},
         {"q_c", "(rad/s^3)^2/Hz", 0.5, 0.0, 1e15},
         {"r", "rad^2", 0.0, 0.0, 1e6},
         {"initial_velocity_std", "rad/s", 10.0, 0.0, 1e6},
         {"initial_acceleration_std", "rad/s^2", 100.0, 0.0, 1e9},
-    };
-    ASSERT_EQ(info.parameters.size(), std::size(expected));
-    for (const Expected& e : expected) {
-        const ParameterInfo* p = find_parameter(info, e.name);
-        ASSERT_NE(p, nullptr) << e.name;
-        EXPECT_EQ(p->unit, e.unit) << e.name;
-        EXPECT_EQ(p->default_value, e.def) << e.name;
-        EXPECT_EQ(p->min_value, e.lo) << e.name;
-        EXPECT_EQ(p->max_value, e.hi) << e.name;
-        EXPECT_FALSE(p->documentation.empty()) << e.name;
-    }
+    });
 }
 
 // At 50 Hz, q = 0.01, d = 0.026 (estimators.md, checked): K = [0.24215, 1.67591, 5.79933],
