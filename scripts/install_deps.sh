@@ -17,6 +17,10 @@ packages=(
   libgtest-dev            # tests
   libbenchmark-dev        # CPU cost benchmarks
   python3 python3-matplotlib python3-numpy  # figures and report
+  librosbag-dev libsensor-msgs-dev  # ROS 1 bags as `estbench apply` input (rosbag_storage, JointState)
+  python3-rosbag          # the ROS bag tests write their test bags with it
+  slurm-wlm munge         # the Slurm test starts a one-node cluster on the loopback
+  chromium python3-websocket  # the leaderboard page's test drives headless Chromium (DevTools)
 )
 
 missing=()

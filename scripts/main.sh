@@ -25,3 +25,5 @@ if [ -f scripts/plot_results.py ]; then
   # Debian's python3, which has python3-matplotlib and python3-numpy (a PATH python may not).
   /usr/bin/python3 scripts/plot_results.py "$out"
 fi
+# The static leaderboard page, results/default/index.html (tables, figures, provenance).
+/usr/bin/python3 scripts/leaderboard_page.py "$out"
