@@ -18,7 +18,8 @@ packages=(
   libbenchmark-dev        # CPU cost benchmarks
   python3 python3-matplotlib python3-numpy  # figures and report
   librosbag-dev libsensor-msgs-dev  # ROS 1 bags as `estbench apply` input (rosbag_storage, JointState)
-  python3-rosbag          # the ROS bag tests write their test bags with it
+  python3-rosbag python3-sensor-msgs python3-std-msgs  # the ROS bag tests write test bags with them
+  python3-rostopic        # `rostopic echo -p -b`: the bag test's independent rostopic CSV
   slurm-wlm munge         # the Slurm test starts a one-node cluster on the loopback
   chromium python3-websocket  # the leaderboard page's test drives headless Chromium (DevTools)
 )

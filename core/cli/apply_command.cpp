@@ -31,6 +31,7 @@ struct ApplyOptions {
     double quantization_step_rad = 0.0;
     double period_s = 0.0;
     std::string format = "auto";
+    LogReadOptions bag;  // --topic, --joints, --receipt-time: ROS 1 bags only
     PluginFolderOption folders;
     // Which of the optional numbers were given.
     CLI::Option* noise_bound_option = nullptr;
@@ -94,7 +95,11 @@ int run_apply(const ApplyOptions& o) {
     const auto plugin = find_plugin(catalog, o.plugin, folders);
     const std::vector<double> values = resolve_parameters(plugin->info(), settings);
 
-    const LoadedLog loaded = read_position_log(o.input, *parse_log_format(o.format));
+    const LoadedLog loaded = read_position_log(o.input, *parse_log_format(o.format), o.bag);
+    require(loaded.format == LogFormat::rosbag ||
+                (o.bag.topic.empty() && o.bag.joints.empty() && !o.bag.receipt_time),
+            "--topic, --joints and --receipt-time apply to ROS 1 bags; " + o.input.string() +
+                " is a " + std::string(log_format_name(loaded.format)) + " log");
     const PositionLog& log = loaded.log;
     double period_s = o.period_s;
     if (!*o.period_option) {
@@ -105,8 +110,10 @@ int run_apply(const ApplyOptions& o) {
     }
     spdlog::info("{}: {} samples x {} joints ({} format){}, nominal period {} s{}", o.input.string(),
                  log.sample_count(), log.joint_count(), log_format_name(loaded.format),
-                 loaded.format == LogFormat::rostopic
-                     ? ", times relative to the first header stamp " +
+                 loaded.format == LogFormat::rostopic || loaded.format == LogFormat::rosbag
+                     ? (loaded.topic.empty() ? std::string() : " from " + loaded.topic) +
+                           ", times relative to the first " +
+                           (o.bag.receipt_time ? "record time " : "header stamp ") +
                            std::to_string(loaded.time_origin_ns) + " ns"
                      : std::string(),
                  number_text(period_s), *o.period_option ? "" : " (median step)");
@@ -136,7 +143,8 @@ void register_apply_command(CLI::App& app, CommandAction& action) {
     command->add_option("plugin", o->plugin, "Estimator plugin id (see `estbench plugins`)")
         ->required();
     command->add_option("-i,--input", o->input,
-                        "Log: plain CSV t,q1..qN (s, rad) or `rostopic echo -p /joint_states` CSV")
+                        "Log: plain CSV t,q1..qN (s, rad), `rostopic echo -p /joint_states` CSV, "
+                        "or a ROS 1 bag")
         ->required();
     command->add_option("-o,--output", o->output,
                         "Estimates CSV: t,q1..qN,qd1..qdN,qdd1..qddN[,qd1_var..,qdd1_var..]")
@@ -149,7 +157,16 @@ void register_apply_command(CLI::App& app, CommandAction& action) {
     o->period_option = command->add_option(
         "--period", o->period_s, "Nominal sample period in s (default: the log's median step)");
     command->add_option("--format", o->format, "Log format (default: from the header)")
-        ->check(CLI::IsMember({"auto", "plain", "rostopic"}));
+        ->check(CLI::IsMember({"auto", "plain", "rostopic", "rosbag"}));
+    command->add_option("--topic", o->bag.topic,
+                        "ROS bag: the sensor_msgs/JointState topic (default: the bag's one)");
+    command->add_option("--joints", o->bag.joints,
+                        "ROS bag: joints by name, comma-separated (default: all, in the first "
+                        "message's order)")
+        ->delimiter(',');
+    command->add_flag("--receipt-time", o->bag.receipt_time,
+                      "ROS bag: sample times from when the bag recorded each message, not from "
+                      "the header stamps");
     add_plugin_folder_option(*command, o->folders);
     command->callback([&action, o] { action = [o] { return run_apply(*o); }; });
 }

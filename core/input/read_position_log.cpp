@@ -5,7 +5,14 @@
 
 namespace estbench {
 
-LoadedLog read_position_log(const std::filesystem::path& file, LogFormat format) {
+LoadedLog read_position_log(const std::filesystem::path& file, LogFormat format,
+                            const LogReadOptions& options) {
+    if (format == LogFormat::rosbag ||
+        (format == LogFormat::automatic && starts_like_rosbag(file))) {
+        if (!std::filesystem::is_regular_file(file))
+            throw LogReadError(file, 0, 0, "", "no such file; expected a ROS 1 bag");
+        return read_rosbag_log(file, options);
+    }
     CsvRows rows(file);
     std::vector<std::string_view> fields;
     if (!rows.next(fields))

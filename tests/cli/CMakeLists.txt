@@ -1,3 +1,9 @@
 # End-to-end tests of the `estbench` binary (ESTBENCH_CLI), one file per subcommand.
 estbench_add_test(test_apply_command SOURCES test_apply_command.cpp)
 add_dependencies(test_apply_command estbench estbench_test_plugins finite_difference)
+
+# `estbench apply -i BAG` against ROS's own `rostopic echo -p -b` CSV of the same bag.
+add_test(NAME cli.apply_rosbag
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_apply_rosbag.sh $<TARGET_FILE:estbench>)
+set_tests_properties(cli.apply_rosbag PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
