@@ -278,7 +278,7 @@ TEST(ApplyCommand, MissingRequiredOptionsAreUsageErrors) {
     EXPECT_NE(r.output.find("--output is required"), std::string::npos) << r.output;
     const CliResult format = run_cli(dir, "apply finite_difference -i a -o b --format xml");
     EXPECT_NE(format.exit_code, 0);
-    EXPECT_NE(format.output.find("xml not in {auto,plain,rostopic}"), std::string::npos)
+    EXPECT_NE(format.output.find("xml not in {auto,plain,rostopic,rosbag}"), std::string::npos)
         << format.output;
 }
 

@@ -74,7 +74,8 @@ TEST(ReadPositionLog, AnUnreadableFileIsAnError) {
 }
 
 TEST(LogFormatNames, RoundTrip) {
-    for (LogFormat f : {LogFormat::automatic, LogFormat::plain, LogFormat::rostopic})
+    for (LogFormat f : {LogFormat::automatic, LogFormat::plain, LogFormat::rostopic,
+                        LogFormat::rosbag})
         EXPECT_EQ(parse_log_format(log_format_name(f)), f);
     EXPECT_FALSE(parse_log_format("csv"));
 }
