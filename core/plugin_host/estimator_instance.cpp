@@ -33,6 +33,8 @@ EstimatorInstance::EstimatorInstance(std::shared_ptr<const PluginLibrary> librar
     args.sensor.quantization_step_rad = setup.sensor.quantization_step_rad.value_or(kUnknown);
     args.parameter_values = setup.parameter_values.data();
     args.parameter_count = static_cast<std::uint32_t>(setup.parameter_values.size());
+    args.noise_kind = setup.sensor.noise_kind;
+    args.noise_std_rad = setup.sensor.noise_std_rad.value_or(kUnknown);
     const estbench_descriptor& d = library_->descriptor();
     if (d.create(&args, &handle_, error_.data(), error_.size()) != ESTBENCH_STATUS_OK) {
         handle_ = nullptr;

@@ -23,6 +23,8 @@ public:
 struct SensorDescription {
     std::optional<double> noise_bound_rad;
     std::optional<double> quantization_step_rad;
+    estbench_noise_kind noise_kind = ESTBENCH_NOISE_UNKNOWN;  // ABI 1.1
+    std::optional<double> noise_std_rad;  // ABI 1.1: std of the noise alone, rad
 };
 
 struct EstimatorSetup {

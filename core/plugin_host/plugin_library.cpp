@@ -30,13 +30,17 @@ std::string loader_reason(const std::string& what, const std::filesystem::path& 
     return reason;
 }
 
+// A 1.0 descriptor ends with destroy; every later field is read only when struct_size covers it.
+constexpr std::size_t kDescriptorSize_1_0 =
+    offsetof(estbench_descriptor, destroy) + sizeof(estbench_descriptor::destroy);
+
 // The descriptor fields that ABI 1.0 requires, as a reason string, or "" if all is well.
 std::string check_descriptor(const estbench_descriptor& d) {
     static const std::regex identifier("[a-z0-9_]+");
-    if (d.struct_size < offsetof(estbench_descriptor, destroy) + sizeof(d.destroy))
+    if (d.struct_size < kDescriptorSize_1_0)
         return "descriptor is " + std::to_string(d.struct_size) +
-               " bytes, smaller than ABI 1.0 requires (" +
-               std::to_string(sizeof(estbench_descriptor)) + ")";
+               " bytes, smaller than ABI 1.0 requires (" + std::to_string(kDescriptorSize_1_0) +
+               ")";
     if (d.id == nullptr || !std::regex_match(d.id, identifier))
         return "descriptor id '" + text_or_empty(d.id) + "' is not of the form [a-z0-9_]+";
     if (d.version == nullptr || *d.version == '\0') return "descriptor has no version";

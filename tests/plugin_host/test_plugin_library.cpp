@@ -39,7 +39,7 @@ TEST(PluginLibrary, RefusesAnotherAbiMajorVersionAndSaysWhichOne) {
     // wrong_abi_major aborts if any of its functions is called: refusing must not call them.
     const std::string reason = refusal(kTestPlugins / "wrong_abi_major.so");
     EXPECT_NE(reason.find("ABI 99.0"), std::string::npos) << reason;
-    EXPECT_NE(reason.find("this host speaks ABI 1.0"), std::string::npos) << reason;
+    EXPECT_NE(reason.find("this host speaks ABI 1.1"), std::string::npos) << reason;
 }
 
 TEST(PluginLibrary, RefusesAPluginWhoseInfoThrows) {

@@ -29,6 +29,9 @@ const estbench_descriptor descriptor = {
     &create,
     &update,
     &destroy,
+    0.0,      // warmup_s (1.1)
+    nullptr,  // tuning (1.1)
+    nullptr,  // estimate_log (1.1)
 };
 
 }  // namespace
