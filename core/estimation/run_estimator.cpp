@@ -70,19 +70,10 @@ void append(JointMatrix& matrix, std::span<const double> values) {
     matrix.data.insert(matrix.data.end(), values.begin(), values.end());
 }
 
-}  // namespace
-
-std::string_view run_failure_kind_name(RunFailureKind kind) {
-    return kind == RunFailureKind::invalid_output ? "invalid_output" : "plugin_error";
-}
-
-EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
-                            const RunOptions& options) {
-    check_log(instance, log);
+// An empty series with the log's joints, room for every sample.
+EstimationRun empty_run(const PositionLog& log, const RunOptions& options) {
     const std::size_t n = log.joint_count();
     const std::size_t samples = log.sample_count();
-    const bool variances = instance.info().reports_variance;
-
     EstimationRun run;
     KinematicSeries& out = run.estimates;
     out.joint_names = log.joint_names;
@@ -94,6 +85,94 @@ EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
     for (JointMatrix* m : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2})
         m->data.reserve(samples * n);
     if (options.measure_update_time) run.update_time_ns.reserve(samples);
+    return run;
+}
+
+// Appends the estimate for sample k unless it is invalid; returns false (with run.failure set)
+// when it is.
+bool accept(EstimationRun& run, const EstimateView& view, std::size_t k, double t,
+            const std::string& plugin_id, bool variances) {
+    if (auto invalid = find_invalid(view, k, t)) {
+        invalid->message = "plugin '" + plugin_id + "': " + invalid->message;
+        run.failure = std::move(invalid);
+        return false;
+    }
+    KinematicSeries& out = run.estimates;
+    out.time_s.push_back(t);
+    append(out.position_rad, view.position_rad);
+    append(out.velocity_rad_s, view.velocity_rad_s);
+    append(out.acceleration_rad_s2, view.acceleration_rad_s2);
+    if (variances) {
+        append(out.position_variance, view.position_variance);
+        append(out.velocity_variance, view.velocity_variance);
+        append(out.acceleration_variance, view.acceleration_variance);
+    }
+    return true;
+}
+
+// ABI 1.1 log estimators: one timed estimate_log call, then the same per-sample checks.
+EstimationRun run_log_estimator(EstimatorInstance& instance, const PositionLog& log,
+                                const RunOptions& options) {
+    const std::size_t n = log.joint_count();
+    const std::size_t samples = log.sample_count();
+    const bool variances = instance.info().reports_variance;
+    EstimationRun run = empty_run(log, options);
+    if (samples == 0) return run;
+    const std::vector<std::uint32_t> no_gaps(log.missed_samples.empty() ? samples : 0, 0);
+    const std::span<const std::uint32_t> missed =
+        log.missed_samples.empty() ? std::span<const std::uint32_t>(no_gaps)
+                                   : std::span<const std::uint32_t>(log.missed_samples);
+    LogEstimates result = LogEstimates::unwritten(samples, n, variances);
+    try {
+        // Only the plugin call is inside the timed region: buffers are allocated above.
+        const auto start = std::chrono::steady_clock::now();
+        instance.estimate_log(log.time_s, log.position_rad.data, missed, result);
+        const auto stop = std::chrono::steady_clock::now();
+        if (options.measure_update_time) {
+            const std::int64_t ns =
+                std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+            run.whole_log_time_ns = ns;
+            run.update_time_ns.push_back(
+                std::llround(static_cast<double>(ns) / static_cast<double>(samples)));
+        }
+    } catch (const PluginError& e) {
+        RunFailure failure;
+        failure.kind = RunFailureKind::plugin_error;
+        failure.sample_index = 0;
+        failure.time_s = log.time_s.front();
+        failure.message = e.what();
+        run.failure = std::move(failure);
+        return run;
+    }
+    auto block = [&](const std::vector<double>& values, std::size_t k) {
+        return values.empty() ? std::span<const double>()
+                              : std::span<const double>(values.data() + k * n, n);
+    };
+    for (std::size_t k = 0; k < samples; ++k) {
+        const EstimateView view{block(result.position_rad, k),
+                                block(result.velocity_rad_s, k),
+                                block(result.acceleration_rad_s2, k),
+                                block(result.position_variance, k),
+                                block(result.velocity_variance, k),
+                                block(result.acceleration_variance, k)};
+        if (!accept(run, view, k, log.time_s[k], instance.info().id, variances)) return run;
+    }
+    return run;
+}
+
+}  // namespace
+
+std::string_view run_failure_kind_name(RunFailureKind kind) {
+    return kind == RunFailureKind::invalid_output ? "invalid_output" : "plugin_error";
+}
+
+EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
+                            const RunOptions& options) {
+    check_log(instance, log);
+    if (instance.info().is_log_estimator) return run_log_estimator(instance, log, options);
+    const std::size_t samples = log.sample_count();
+    const bool variances = instance.info().reports_variance;
+    EstimationRun run = empty_run(log, options);
 
     for (std::size_t k = 0; k < samples; ++k) {
         const double t = log.time_s[k];
@@ -119,20 +198,7 @@ EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
             run.failure = std::move(failure);
             return run;
         }
-        if (auto invalid = find_invalid(view, k, t)) {
-            invalid->message = "plugin '" + instance.info().id + "': " + invalid->message;
-            run.failure = std::move(invalid);
-            return run;
-        }
-        out.time_s.push_back(t);
-        append(out.position_rad, view.position_rad);
-        append(out.velocity_rad_s, view.velocity_rad_s);
-        append(out.acceleration_rad_s2, view.acceleration_rad_s2);
-        if (variances) {
-            append(out.position_variance, view.position_variance);
-            append(out.velocity_variance, view.velocity_variance);
-            append(out.acceleration_variance, view.acceleration_variance);
-        }
+        if (!accept(run, view, k, t, instance.info().id, variances)) return run;
     }
     return run;
 }

@@ -1,5 +1,5 @@
-// Feeds a whole position log through one estimator instance, sample by sample, and collects
-// its estimates. A plugin that fails or writes a non-finite value does not abort the caller:
+// Feeds a whole position log through one estimator instance, sample by sample (or, for an
+// ABI 1.1 log estimator, in one estimate_log call), and collects its estimates. A plugin that fails or writes a non-finite value does not abort the caller:
 // the run stops there and says so in EstimationRun::failure, keeping the estimates before it.
 #pragma once
 
@@ -32,7 +32,8 @@ struct RunFailure {
 };
 
 struct RunOptions {
-    // Time every update() call (steady_clock, ns) into EstimationRun::update_time_ns.
+    // Time every update() call (steady_clock, ns) into EstimationRun::update_time_ns; for a log
+    // estimator, its one estimate_log call.
     bool measure_update_time = false;
 };
 
@@ -41,14 +42,21 @@ struct EstimationRun {
     // the samples before the failing one otherwise. Variances only if the plugin reports them.
     KinematicSeries estimates;
     // CPU time of each timed update() call, in ns, when RunOptions::measure_update_time.
+    // A log estimator makes no update calls: its one entry is the estimate_log call's time
+    // divided by the sample count (rounded), so that per-update summaries give
+    // ns per joint-sample = call time / (samples * joints), as for a sample-by-sample one.
     std::vector<std::int64_t> update_time_ns;
+    // A log estimator's estimate_log call, in ns, when timed.
+    std::optional<std::int64_t> whole_log_time_ns;
     std::optional<RunFailure> failure;
 
     bool ok() const { return !failure.has_value(); }
 };
 
 // Runs `instance` (fresh: created for this log) over every sample of `log`, in order, passing
-// each sample's missed_samples. Throws std::invalid_argument only for a caller error: the log's
+// each sample's missed_samples; a log estimator gets the whole log in one call, and its
+// estimates are checked sample by sample in the same way (the first invalid one ends the run,
+// the samples before it are kept). Throws std::invalid_argument only for a caller error: the log's
 // joint count differs from the instance's, or its times do not strictly increase.
 EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
                             const RunOptions& options = {});

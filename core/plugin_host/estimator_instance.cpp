@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace estbench {
 
@@ -49,6 +50,10 @@ EstimatorInstance::~EstimatorInstance() {
 
 EstimateView EstimatorInstance::update(double time_s, std::span<const double> position_rad,
                                        std::uint32_t missed_samples) {
+    if (info().is_log_estimator)
+        throw PluginError("plugin '" + info().id +
+                          "' is a whole-log estimator (ABI 1.1 estimate_log): it cannot be fed "
+                          "sample by sample");
     const std::size_t n = joint_count_;
     double* base = buffers_.data();
     const bool variances = info().reports_variance;
@@ -70,6 +75,51 @@ EstimateView EstimatorInstance::update(double time_s, std::span<const double> po
         view.acceleration_variance = block(5);
     }
     return view;
+}
+
+LogEstimates LogEstimates::unwritten(std::size_t sample_count, std::size_t joint_count,
+                                     bool variances) {
+    const std::size_t size = sample_count * joint_count;
+    LogEstimates out;
+    for (std::vector<double>* v : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2})
+        v->assign(size, kUnknown);
+    if (variances)
+        for (std::vector<double>* v :
+             {&out.position_variance, &out.velocity_variance, &out.acceleration_variance})
+            v->assign(size, kUnknown);
+    return out;
+}
+
+void EstimatorInstance::estimate_log(std::span<const double> time_s,
+                                     std::span<const double> position_rad,
+                                     std::span<const std::uint32_t> missed_samples,
+                                     LogEstimates& out) {
+    const estbench_descriptor& d = library_->descriptor();
+    if (!info().is_log_estimator)
+        throw PluginError("plugin '" + info().id +
+                          "' is a sample-by-sample estimator: it has no estimate_log");
+    const std::size_t m = time_s.size(), size = m * joint_count_;
+    const bool variances = info().reports_variance;
+    const std::size_t variance_size = variances ? size : 0;
+    if (m > UINT32_MAX || position_rad.size() != size || missed_samples.size() != m ||
+        out.position_rad.size() != size || out.velocity_rad_s.size() != size ||
+        out.acceleration_rad_s2.size() != size || out.position_variance.size() != variance_size ||
+        out.velocity_variance.size() != variance_size ||
+        out.acceleration_variance.size() != variance_size)
+        throw std::invalid_argument("estimate_log: the log's and the outputs' sizes do not match "
+                                    "its sample count and the estimator's joint count");
+    const estbench_log_view log{static_cast<std::uint32_t>(m), time_s.data(), position_rad.data(),
+                                missed_samples.data()};
+    estbench_log_estimate estimate{out.position_rad.data(), out.velocity_rad_s.data(),
+                                   out.acceleration_rad_s2.data(),
+                                   variances ? out.position_variance.data() : nullptr,
+                                   variances ? out.velocity_variance.data() : nullptr,
+                                   variances ? out.acceleration_variance.data() : nullptr};
+    error_[0] = '\0';
+    if (d.estimate_log(handle_, &log, &estimate, error_.data(), error_.size()) !=
+        ESTBENCH_STATUS_OK)
+        throw PluginError("plugin '" + info().id + "' failed on the whole log (" +
+                          std::to_string(m) + " samples): " + std::string(error_.data()));
 }
 
 }  // namespace estbench

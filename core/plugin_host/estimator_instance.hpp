@@ -24,7 +24,7 @@ struct SensorDescription {
     std::optional<double> noise_bound_rad;
     std::optional<double> quantization_step_rad;
     estbench_noise_kind noise_kind = ESTBENCH_NOISE_UNKNOWN;  // ABI 1.1
-    std::optional<double> noise_std_rad;  // ABI 1.1: std of the noise alone, rad
+    std::optional<double> noise_std_rad{};  // ABI 1.1: std of the noise alone, rad
 };
 
 struct EstimatorSetup {
@@ -45,6 +45,18 @@ struct EstimateView {
     std::span<const double> acceleration_variance;
 };
 
+// A whole log's estimates from a log estimator (ABI 1.1), sample-major like the log: joint j of
+// sample i at [i * joint_count + j]. Variance vectors are empty unless the plugin reports them.
+struct LogEstimates {
+    std::vector<double> position_rad, velocity_rad_s, acceleration_rad_s2;
+    std::vector<double> position_variance, velocity_variance, acceleration_variance;
+
+    // Buffers for sample_count samples, every element NaN: what a plugin leaves unwritten is
+    // then invalid output, never a stale or zero value.
+    static LogEstimates unwritten(std::size_t sample_count, std::size_t joint_count,
+                                  bool variances);
+};
+
 class EstimatorInstance {
 public:
     // Throws PluginError when the plugin's create fails.
@@ -53,9 +65,17 @@ public:
     EstimatorInstance(const EstimatorInstance&) = delete;
     EstimatorInstance& operator=(const EstimatorInstance&) = delete;
 
-    // Feeds one sample. Throws PluginError when the plugin's update fails.
+    // Feeds one sample. Throws PluginError when the plugin's update fails, or when it is a log
+    // estimator (info().is_log_estimator), which takes the whole log instead.
     EstimateView update(double time_s, std::span<const double> position_rad,
                         std::uint32_t missed_samples = 0);
+
+    // A log estimator's one call (ABI 1.1): the whole log, positions sample-major, one missed
+    // count per sample; writes into `out`, made by LogEstimates::unwritten for this log (only
+    // the plugin's call happens here, so callers can time it). Throws PluginError when the
+    // plugin fails or is not a log estimator; std::invalid_argument for mismatched sizes.
+    void estimate_log(std::span<const double> time_s, std::span<const double> position_rad,
+                      std::span<const std::uint32_t> missed_samples, LogEstimates& out);
 
     const PluginInfo& info() const { return library_->info(); }
     std::size_t joint_count() const { return joint_count_; }

@@ -2,6 +2,8 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <exception>
 #include <regex>
@@ -15,6 +17,74 @@ struct PluginLibrary::Handle {
 namespace {
 
 std::string text_or_empty(const char* s) { return s == nullptr ? std::string() : std::string(s); }
+
+// True when a descriptor of d.struct_size bytes holds the field at `offset` of `size` bytes.
+bool covers(const estbench_descriptor& d, std::size_t offset, std::size_t size) {
+    return d.struct_size >= offset + size;
+}
+#define ESTBENCH_COVERS(d, field) \
+    covers(d, offsetof(estbench_descriptor, field), sizeof(estbench_descriptor::field))
+
+// The 1.1 fields, each absent (null) when struct_size does not cover it.
+double warmup_s_of(const estbench_descriptor& d) {
+    return ESTBENCH_COVERS(d, warmup_s) ? d.warmup_s : 0.0;
+}
+const estbench_tuning_range* tuning_of(const estbench_descriptor& d) {
+    return ESTBENCH_COVERS(d, tuning) ? d.tuning : nullptr;
+}
+bool has_estimate_log(const estbench_descriptor& d) {
+    return ESTBENCH_COVERS(d, estimate_log) && d.estimate_log != nullptr;
+}
+
+std::string number(double value) {  // shortest round-trip text
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, value);
+    return std::string(text, result.ptr);
+}
+
+const char* scale_name(std::uint32_t scale) {
+    switch (scale) {
+        case ESTBENCH_TUNING_FIXED: return "fixed";
+        case ESTBENCH_TUNING_LINEAR: return "linear";
+        case ESTBENCH_TUNING_LOG: return "log";
+        case ESTBENCH_TUNING_INTEGER: return "integer";
+    }
+    return "unknown";
+}
+
+// The ABI 1.1 fields' rules, as a reason string, or "" if all is well.
+std::string check_descriptor_1_1(const estbench_descriptor& d) {
+    const double warmup_s = warmup_s_of(d);
+    if (!std::isfinite(warmup_s) || warmup_s < 0.0)
+        return "warmup_s is " + number(warmup_s) + ", expected a finite number of seconds >= 0";
+    if (const estbench_tuning_range* tuning = tuning_of(d)) {
+        for (std::uint32_t i = 0; i < d.parameter_count; ++i) {
+            const estbench_parameter_info& p = d.parameters[i];
+            const estbench_tuning_range& t = tuning[i];
+            const std::string where = "parameter '" + std::string(p.name) + "': ";
+            if (t.scale > ESTBENCH_TUNING_INTEGER)
+                return where + "unknown tuning scale " + std::to_string(t.scale) +
+                       " (expected 0 fixed, 1 linear, 2 log or 3 integer)";
+            if (t.scale == ESTBENCH_TUNING_FIXED) continue;
+            const std::string range = std::string(scale_name(t.scale)) + " tuning range [" +
+                                      number(t.low) + ", " + number(t.high) + "]";
+            if (!(std::isfinite(t.low) && std::isfinite(t.high) && t.low <= t.high))
+                return where + range + " is not a finite range with low <= high";
+            if (t.scale == ESTBENCH_TUNING_LOG && !(t.low > 0.0))
+                return where + range + " needs low > 0 (it is searched on log10 of the value)";
+            if (t.low < p.min_value || t.high > p.max_value)
+                return where + range + " is not inside its allowed range [" +
+                       number(p.min_value) + ", " + number(p.max_value) + "]";
+            if (t.scale == ESTBENCH_TUNING_INTEGER &&
+                (std::floor(t.low) != t.low || std::floor(t.high) != t.high))
+                return where + range + " needs integer ends";
+        }
+    }
+    if (has_estimate_log(d) && d.is_causal != 0)
+        return "it declares estimate_log (a whole-log estimator, which sees later samples) but "
+               "says it is causal; a whole-log estimator must set is_causal = 0";
+    return {};
+}
 
 // The dynamic loader's own words from Boost.DLL's exception text, "...load() failed (dlerror
 // system message: <file>: invalid ELF header): Bad file descriptor", without the file name
@@ -55,7 +125,7 @@ std::string check_descriptor(const estbench_descriptor& d) {
         if (!(p.min_value <= p.default_value && p.default_value <= p.max_value))
             return "parameter '" + std::string(p.name) + "' has a default outside its range";
     }
-    return {};
+    return check_descriptor_1_1(d);
 }
 
 PluginInfo copy_info(const estbench_descriptor& d, const std::filesystem::path& file) {
@@ -66,11 +136,19 @@ PluginInfo copy_info(const estbench_descriptor& d, const std::filesystem::path& 
     info.is_causal = d.is_causal != 0;
     info.reports_variance = d.reports_variance != 0;
     info.warmup_samples = d.warmup_samples;
+    const estbench_tuning_range* tuning = tuning_of(d);
     for (std::uint32_t i = 0; i < d.parameter_count; ++i) {
         const estbench_parameter_info& p = d.parameters[i];
+        TuningRange range;
+        if (tuning != nullptr)
+            range = {static_cast<estbench_tuning_scale>(tuning[i].scale), tuning[i].low,
+                     tuning[i].high};
         info.parameters.push_back({p.name, text_or_empty(p.unit), p.default_value, p.min_value,
-                                   p.max_value, text_or_empty(p.documentation)});
+                                   p.max_value, text_or_empty(p.documentation), range});
     }
+    info.warmup_s = warmup_s_of(d);
+    info.declares_tuning = tuning != nullptr && d.parameter_count > 0;
+    info.is_log_estimator = has_estimate_log(d);
     info.abi_version_major = d.abi_version_major;
     info.abi_version_minor = d.abi_version_minor;
     info.file = file;

@@ -12,6 +12,13 @@
 
 namespace estbench {
 
+// ABI 1.1: how a tuner may search a parameter; FIXED (not tuned) when the plugin declares none.
+struct TuningRange {
+    estbench_tuning_scale scale = ESTBENCH_TUNING_FIXED;
+    double low = 0.0;   // inside [min_value, max_value]; > 0 for LOG
+    double high = 0.0;
+};
+
 struct ParameterInfo {
     std::string name;
     std::string unit;
@@ -19,6 +26,7 @@ struct ParameterInfo {
     double min_value = 0.0;
     double max_value = 0.0;
     std::string documentation;
+    TuningRange tuning{};
 };
 
 // The host's own copy of a plugin's descriptor, plus where it came from.
@@ -30,6 +38,10 @@ struct PluginInfo {
     bool reports_variance = false;
     std::uint32_t warmup_samples = 0;
     std::vector<ParameterInfo> parameters;
+    // ABI 1.1 (their 1.0 meaning when the descriptor's struct_size does not cover them):
+    double warmup_s = 0.0;          // estimates before first time + warmup_s are not scored
+    bool declares_tuning = false;   // the descriptor gave tuning ranges (ParameterInfo::tuning)
+    bool is_log_estimator = false;  // estimate_log on the whole log instead of update
     std::uint32_t abi_version_major = 0;
     std::uint32_t abi_version_minor = 0;
     std::filesystem::path file;

@@ -175,5 +175,79 @@ TEST(RunEstimator, RefusesALogThatBreaksTheHostsPromises) {
     EXPECT_THROW(run_estimator(instance, repeated_time), std::invalid_argument);
 }
 
+// ABI 1.1 log estimators: one call, timed once, checked sample by sample like update's output.
+
+TEST(RunEstimator, ALogEstimatorRunsInOneTimedCall) {
+    const auto library = load(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    auto log = sampled(regular_times(40, 0.25), 2, [](std::size_t j, double t) { return j + t; });
+    log.missed_samples[7] = 2;
+    EstimatorInstance instance(library, EstimatorSetup{2, 0.25, {}, {-1.0, 0.0, 0.0}});
+    const EstimationRun run = run_estimator(instance, log, RunOptions{true});
+    ASSERT_TRUE(run.ok()) << run.failure->message;
+    ASSERT_TRUE(run.whole_log_time_ns.has_value());
+    ASSERT_EQ(run.update_time_ns.size(), 1u);  // the call's time / 40 samples
+    EXPECT_EQ(run.update_time_ns[0],
+              std::llround(static_cast<double>(*run.whole_log_time_ns) / 40.0));
+    const KinematicSeries& e = run.estimates;
+    EXPECT_EQ(e.time_s, log.time_s);
+    EXPECT_EQ(e.position_rad.data, log.position_rad.data);
+    EXPECT_EQ(e.velocity_rad_s.at(39, 1), 1039.0);
+    EXPECT_EQ(e.acceleration_rad_s2.at(7, 0), 2.0);
+    EXPECT_EQ(e.acceleration_rad_s2.at(8, 0), 0.0);
+    EXPECT_EQ(e.position_variance.at(3, 0), 0.75);
+}
+
+TEST(RunEstimator, ALogWithoutGapCountsGivesALogEstimatorZeros) {
+    const auto library = load(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    auto log = sampled(regular_times(5, 0.25), 1, [](std::size_t, double t) { return t; });
+    log.missed_samples.clear();  // unknown: the host passes zeros
+    EstimatorInstance instance(library, EstimatorSetup{1, 0.25, {}, {-1.0, 0.0, 0.0}});
+    const EstimationRun run = run_estimator(instance, log);
+    ASSERT_TRUE(run.ok());
+    EXPECT_EQ(run.estimates.acceleration_rad_s2.data, std::vector<double>(5, 0.0));
+    EXPECT_TRUE(run.update_time_ns.empty());
+}
+
+TEST(RunEstimator, ALogEstimatorsNaNIsInvalidOutputKeepingTheSamplesBeforeIt) {
+    const auto library = load(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    const auto log = sampled(regular_times(10, 0.25), 1, [](std::size_t, double t) { return t; });
+    EstimatorInstance instance(library, EstimatorSetup{1, 0.25, {}, {6.0, 0.0, 0.0}});
+    const EstimationRun run = run_estimator(instance, log);
+    ASSERT_FALSE(run.ok());
+    EXPECT_EQ(run.failure->kind, RunFailureKind::invalid_output);
+    EXPECT_EQ(run.failure->sample_index, 6u);
+    EXPECT_EQ(run.failure->quantity, "velocity");
+    EXPECT_EQ(run.estimates.sample_count(), 6u);
+}
+
+TEST(RunEstimator, ASampleALogEstimatorLeavesUnwrittenIsInvalidOutput) {
+    const auto library = load(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    const auto log = sampled(regular_times(4, 0.25), 1, [](std::size_t, double t) { return t; });
+    EstimatorInstance instance(library, EstimatorSetup{1, 0.25, {}, {-1.0, 0.0, 1.0}});
+    const EstimationRun run = run_estimator(instance, log);
+    ASSERT_FALSE(run.ok());
+    EXPECT_EQ(run.failure->kind, RunFailureKind::invalid_output);
+    EXPECT_EQ(run.failure->sample_index, 3u);
+    EXPECT_NE(run.failure->message.find("position of joint 1 is nan"), std::string::npos)
+        << run.failure->message;
+    EXPECT_EQ(run.estimates.sample_count(), 3u);
+}
+
+TEST(RunEstimator, AThrowingLogEstimatorIsAPluginErrorWithNoEstimates) {
+    const auto library = load(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    const auto log = sampled(regular_times(4, 0.25), 1, [](std::size_t, double t) { return t; });
+    EstimatorInstance instance(library, EstimatorSetup{1, 0.25, {}, {-1.0, 1.0, 0.0}});
+    const EstimationRun run = run_estimator(instance, log);
+    ASSERT_FALSE(run.ok());
+    EXPECT_EQ(run.failure->kind, RunFailureKind::plugin_error);
+    EXPECT_NE(run.failure->message.find("log_echo was asked to throw"), std::string::npos);
+    EXPECT_EQ(run.estimates.sample_count(), 0u);
+}
+
 }  // namespace
 }  // namespace estbench

@@ -91,5 +91,78 @@ TEST(PluginLibrary, AcceptsPluginsThatOnlyFailLaterAndCopiesParameters) {
     EXPECT_TRUE(echo->info().reports_variance);
 }
 
+// ABI 1.1 descriptor fields.
+
+TEST(PluginLibrary, CopiesTheAbi11FieldsWarmupSecondsAndTuningRanges) {
+    const auto library = accepted(kTestPlugins / "noise_echo.so");
+    ASSERT_TRUE(library);
+    const PluginInfo& info = library->info();
+    EXPECT_EQ(info.abi_version_minor, 1u);
+    EXPECT_EQ(info.warmup_samples, 1u);
+    EXPECT_EQ(info.warmup_s, 0.25);
+    EXPECT_TRUE(info.declares_tuning);
+    EXPECT_FALSE(info.is_log_estimator);
+    ASSERT_EQ(info.parameters.size(), 4u);
+    const TuningRange expected[] = {{ESTBENCH_TUNING_LOG, 1e-3, 1e3},
+                                    {ESTBENCH_TUNING_INTEGER, 2.0, 32.0},
+                                    {ESTBENCH_TUNING_LINEAR, 0.1, 0.9},
+                                    {ESTBENCH_TUNING_FIXED, 0.0, 0.0}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(info.parameters[i].tuning.scale, expected[i].scale) << i;
+        EXPECT_EQ(info.parameters[i].tuning.low, expected[i].low) << i;
+        EXPECT_EQ(info.parameters[i].tuning.high, expected[i].high) << i;
+    }
+}
+
+TEST(PluginLibrary, AnSdkPluginWithoutTuningRangesDeclaresNone) {
+    const auto library = accepted(kTestPlugins / "setup_echo.so");
+    ASSERT_TRUE(library);
+    EXPECT_FALSE(library->info().declares_tuning);
+    EXPECT_EQ(library->info().warmup_s, 0.0);
+    for (const ParameterInfo& p : library->info().parameters)
+        EXPECT_EQ(p.tuning.scale, ESTBENCH_TUNING_FIXED) << p.name;
+}
+
+TEST(PluginLibrary, AcceptsALogEstimatorAndTheSdkMakesItNonCausal) {
+    const auto library = accepted(kTestPlugins / "log_echo.so");
+    ASSERT_TRUE(library);
+    EXPECT_TRUE(library->info().is_log_estimator);
+    EXPECT_FALSE(library->info().is_causal);  // it said causal; the SDK forces 0
+}
+
+TEST(PluginLibrary, ReadsNoFieldPastStructSize) {
+    // short_struct_size is 1.0-sized; past its end lie a negative warm-up, an invalid tuning
+    // range and an estimate_log that aborts if called. None of them may count.
+    const auto library = accepted(kTestPlugins / "short_struct_size.so");
+    ASSERT_TRUE(library);
+    const PluginInfo& info = library->info();
+    EXPECT_EQ(info.warmup_s, 0.0);
+    EXPECT_FALSE(info.declares_tuning);
+    EXPECT_EQ(info.parameters.at(0).tuning.scale, ESTBENCH_TUNING_FIXED);
+    EXPECT_FALSE(info.is_log_estimator);
+    EXPECT_TRUE(info.is_causal);
+}
+
+TEST(PluginLibrary, RefusesATuningRangeOutsideTheParameterRange) {
+    const std::string reason = refusal(kTestPlugins / "bad_tuning_range.so");
+    EXPECT_NE(reason.find("invalid descriptor: parameter 'window_s': linear tuning range "
+                          "[1e-04, 0.5] is not inside its allowed range [0.001, 1]"),
+              std::string::npos)
+        << reason;
+}
+
+TEST(PluginLibrary, RefusesALogTuningRangeThatReachesZero) {
+    const std::string reason = refusal(kTestPlugins / "bad_log_tuning.so");
+    EXPECT_NE(reason.find("parameter 'window_s': log tuning range [0, 0.5] needs low > 0"),
+              std::string::npos)
+        << reason;
+}
+
+TEST(PluginLibrary, RefusesAWholeLogEntryPointOnACausalEstimator) {
+    const std::string reason = refusal(kTestPlugins / "causal_log_estimator.so");
+    EXPECT_NE(reason.find("declares estimate_log"), std::string::npos) << reason;
+    EXPECT_NE(reason.find("must set is_causal = 0"), std::string::npos) << reason;
+}
+
 }  // namespace
 }  // namespace estbench
