@@ -144,6 +144,8 @@ int main(int argc, char** argv) {
         }
     SensorDescription paper_sensor;
     paper_sensor.noise_bound_rad = kNoiseBound_rad;
+    paper_sensor.noise_kind = ESTBENCH_NOISE_UNIFORM;
+    paper_sensor.noise_std_rad = kNoiseBound_rad / std::sqrt(3.0);
 
     for (double rate_hz : {50.0, 1000.0, 10000.0}) {
         auto table = std::make_shared<const PositionTable>(noisy_sine(rate_hz));
@@ -174,6 +176,8 @@ int main(int argc, char** argv) {
     SensorDescription encoder;
     encoder.noise_bound_rad = 0.0;
     encoder.quantization_step_rad = step_rad;  // band d = step / 2
+    encoder.noise_kind = ESTBENCH_NOISE_NONE;
+    encoder.noise_std_rad = 0.0;
     auto quantized = std::make_shared<const PositionTable>(quantized_sine(1000.0, step_rad));
     register_case("quantized/foaw_endfit/1000Hz", {catalog.find("foaw_endfit"), {}, encoder, quantized});
     register_case("quantized/foaw_endfit_plain/1000Hz",

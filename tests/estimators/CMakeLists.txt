@@ -1,12 +1,14 @@
 # Estimator plugins, each loaded from the build's plugin folder through the host, on analytic
 # and hand-made signals; plus the FOAW window logic on its own (the header-only foaw_common).
-set(estimator_plugin_targets finite_difference kalman foaw_endfit foaw_bestfit)
+set(estimator_plugin_targets finite_difference kalman foaw_endfit foaw_bestfit
+  savitzky_golay_centred)
 
-foreach(name finite_difference kalman foaw_endfit foaw_bestfit)
+foreach(name finite_difference kalman foaw_endfit foaw_bestfit savitzky_golay_centred)
   estbench_add_test(test_estimator_${name} SOURCES test_${name}.cpp LIBRARIES estbench_plugin_host)
   add_dependencies(test_estimator_${name} ${estimator_plugin_targets})
 endforeach()
 target_link_libraries(test_estimator_kalman PRIVATE Eigen3::Eigen)
+target_link_libraries(test_estimator_savitzky_golay_centred PRIVATE Eigen3::Eigen)
 
 estbench_add_test(test_estimator_foaw_window SOURCES test_foaw_window.cpp
   LIBRARIES estbench_plugin_host)

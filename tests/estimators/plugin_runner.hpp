@@ -83,10 +83,13 @@ struct RunOptions {
     double nominal_period_s = 0.0;  // 0 = the first time step of the signal
 };
 
-// Options with the sensor's noise bound (rad) and parameter settings.
+// Options with the sensor's noise bound (rad) and parameter settings: uniform noise on
+// [-bound, bound], so (ABI 1.1) its standard deviation is bound / sqrt(3).
 inline RunOptions with_bound(double bound_rad, std::map<std::string, double> settings = {}) {
     RunOptions options;
     options.sensor.noise_bound_rad = bound_rad;
+    options.sensor.noise_kind = ESTBENCH_NOISE_UNIFORM;
+    options.sensor.noise_std_rad = bound_rad / std::sqrt(3.0);
     options.settings = std::move(settings);
     return options;
 }
@@ -114,6 +117,29 @@ inline Trace run_plugin(const std::string& id, const Signal& signal, const RunOp
         trace.position_variance = matrix();
         trace.velocity_variance = matrix();
         trace.acceleration_variance = matrix();
+    }
+    if (plugin->info().is_log_estimator) {  // ABI 1.1: the whole log in one call
+        std::vector<double> positions(n * joints);
+        for (std::size_t k = 0; k < n; ++k)
+            for (std::size_t c = 0; c < joints; ++c)
+                positions[k * joints + c] = signal.position_rad[c][k];
+        const std::vector<std::uint32_t> missed =
+            signal.missed_samples.empty() ? std::vector<std::uint32_t>(n, 0) : signal.missed_samples;
+        LogEstimates out = LogEstimates::unwritten(n, joints, variances);
+        estimator.estimate_log(signal.time_s, positions, missed, out);
+        for (std::size_t k = 0; k < n; ++k)
+            for (std::size_t c = 0; c < joints; ++c) {
+                const std::size_t at = k * joints + c;
+                trace.position[c][k] = out.position_rad[at];
+                trace.velocity[c][k] = out.velocity_rad_s[at];
+                trace.acceleration[c][k] = out.acceleration_rad_s2[at];
+                if (variances) {
+                    trace.position_variance[c][k] = out.position_variance[at];
+                    trace.velocity_variance[c][k] = out.velocity_variance[at];
+                    trace.acceleration_variance[c][k] = out.acceleration_variance[at];
+                }
+            }
+        return trace;
     }
     std::vector<double> row(joints);
     for (std::size_t k = 0; k < n; ++k) {

@@ -1,0 +1,3 @@
+estbench_add_plugin(savitzky_golay_centred SOURCES savitzky_golay_centred.cpp)
+target_link_libraries(savitzky_golay_centred PRIVATE Eigen3::Eigen)
+install(TARGETS savitzky_golay_centred LIBRARY DESTINATION ${ESTBENCH_INSTALL_PLUGIN_DIR})
