@@ -28,12 +28,15 @@ struct ApplyOptions {
     std::filesystem::path output;
     std::vector<std::string> settings;  // NAME=VALUE
     double noise_bound_rad = 0.0;
+    double noise_std_rad = 0.0;
+    std::string noise_kind = "unknown";
     double quantization_step_rad = 0.0;
     double period_s = 0.0;
     std::string format = "auto";
     PluginFolderOption folders;
     // Which of the optional numbers were given.
     CLI::Option* noise_bound_option = nullptr;
+    CLI::Option* noise_std_option = nullptr;
     CLI::Option* quantization_option = nullptr;
     CLI::Option* period_option = nullptr;
 };
@@ -64,6 +67,33 @@ SensorDescription sensor_from(const ApplyOptions& o) {
                 "--noise-bound must be a finite number of radians >= 0, got " +
                     number_text(o.noise_bound_rad));
         sensor.noise_bound_rad = o.noise_bound_rad;
+    }
+    if (*o.noise_std_option) {
+        require(std::isfinite(o.noise_std_rad) && o.noise_std_rad >= 0.0,
+                "--noise-std must be a finite number of radians >= 0, got " +
+                    number_text(o.noise_std_rad));
+        sensor.noise_std_rad = o.noise_std_rad;
+    }
+    // ABI 1.1: the noise's kind, and its standard deviation where the kind fixes it.
+    if (o.noise_kind == "none") {
+        require(!sensor.noise_std_rad || *sensor.noise_std_rad == 0.0,
+                "--noise-kind none means no noise; it contradicts --noise-std " +
+                    number_text(o.noise_std_rad));
+        sensor.noise_kind = ESTBENCH_NOISE_NONE;
+        sensor.noise_std_rad = 0.0;
+    } else if (o.noise_kind == "uniform") {
+        require(sensor.noise_bound_rad.has_value(),
+                "--noise-kind uniform needs --noise-bound D (the noise is uniform on [-D, D])");
+        require(!sensor.noise_std_rad.has_value(),
+                "--noise-kind uniform takes its standard deviation from --noise-bound "
+                "(D / sqrt(3)); leave out --noise-std");
+        sensor.noise_kind = ESTBENCH_NOISE_UNIFORM;
+        sensor.noise_std_rad = *sensor.noise_bound_rad / std::sqrt(3.0);
+    } else if (o.noise_kind == "gaussian") {
+        require(sensor.noise_std_rad.has_value(),
+                "--noise-kind gaussian needs --noise-std SIGMA (its standard deviation)");
+        sensor.noise_kind = ESTBENCH_NOISE_GAUSSIAN;
+        if (!sensor.noise_bound_rad) sensor.noise_bound_rad = 3.0 * *sensor.noise_std_rad;
     }
     if (*o.quantization_option) {
         require(std::isfinite(o.quantization_step_rad) && o.quantization_step_rad >= 0.0,
@@ -144,6 +174,14 @@ void register_apply_command(CLI::App& app, CommandAction& action) {
     command->add_option("--set", o->settings, "Parameter value NAME=VALUE (repeatable)");
     o->noise_bound_option = command->add_option(
         "--noise-bound", o->noise_bound_rad, "Sensor noise bound d in rad (|noise| <= d)");
+    o->noise_std_option = command->add_option(
+        "--noise-std", o->noise_std_rad,
+        "Standard deviation of the sensor noise in rad (required with --noise-kind gaussian)");
+    command
+        ->add_option("--noise-kind", o->noise_kind,
+                     "Sensor noise: unknown (default), none, uniform (on +-noise-bound; std = "
+                     "bound/sqrt(3)) or gaussian (std = --noise-std; bound 3 std unless given)")
+        ->check(CLI::IsMember({"unknown", "none", "uniform", "gaussian"}));
     o->quantization_option = command->add_option("--quantization-step", o->quantization_step_rad,
                                                  "Encoder quantization step in rad");
     o->period_option = command->add_option(

@@ -4,24 +4,49 @@
 
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 namespace estbench::cli {
 
 namespace {
 
+const char* kind_text(const PluginInfo& info) {
+    if (info.is_log_estimator) return "non-causal whole-log estimator";
+    return info.is_causal ? "causal" : "non-causal";
+}
+
+// ABI 1.1 tuning range: "  tune log [0.02, 2]", "  not tuned" for a fixed parameter of a
+// plugin that declares ranges, nothing for a plugin that declares none.
+std::string tuning_text(const PluginInfo& info, const ParameterInfo& p) {
+    if (!info.declares_tuning) return {};
+    const char* scale = nullptr;
+    switch (p.tuning.scale) {
+        case ESTBENCH_TUNING_LINEAR: scale = "linear"; break;
+        case ESTBENCH_TUNING_LOG: scale = "log"; break;
+        case ESTBENCH_TUNING_INTEGER: scale = "integer"; break;
+        default: return "  not tuned";
+    }
+    std::ostringstream text;
+    text << "  tune " << scale << " [" << p.tuning.low << ", " << p.tuning.high << "]";
+    return text.str();
+}
+
 void print_plugin(const PluginInfo& info) {
     std::cout << info.id << "  " << info.version << "  (" << info.file.string() << ")\n"
               << "    " << info.description << "\n"
               << "    ABI " << info.abi_version_major << "." << info.abi_version_minor << ", "
-              << (info.is_causal ? "causal" : "non-causal") << ", "
+              << kind_text(info) << ", "
               << (info.reports_variance ? "reports variances" : "no variances")
-              << ", warm-up " << info.warmup_samples << " samples\n";
+              << ", warm-up " << info.warmup_samples << " samples";
+    if (info.warmup_s > 0.0) std::cout << " and " << info.warmup_s << " s";
+    std::cout << "\n";
     if (info.parameters.empty()) std::cout << "    parameters: none\n";
     for (const auto& p : info.parameters) {
         std::cout << "    --set " << p.name << "=" << p.default_value;
         if (!p.unit.empty()) std::cout << " [" << p.unit << "]";
-        std::cout << "  range [" << p.min_value << ", " << p.max_value << "]  " << p.documentation
-                  << "\n";
+        std::cout << "  range [" << p.min_value << ", " << p.max_value << "]" << tuning_text(info, p)
+                  << "  " << p.documentation << "\n";
     }
 }
 

@@ -12,6 +12,7 @@ add_library(estbench_runner STATIC
   truth_cache.cpp
   matrix_plan.cpp
   run_execution.cpp
+  sensor_description.cpp
   cell_worker.cpp
   progress.cpp
   host_facts.cpp

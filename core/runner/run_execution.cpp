@@ -4,8 +4,10 @@
 #include "plugin_host/estimator_instance.hpp"
 #include "report/estimates_csv.hpp"
 #include "results/run_folder.hpp"
+#include "runner/sensor_description.hpp"
 #include "scoring/cpu_cost.hpp"
 #include "scoring/scores.hpp"
+#include "scoring/warmup_start.hpp"
 
 namespace estbench {
 
@@ -32,8 +34,7 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
     EstimatorSetup setup;
     setup.joint_count = in.log.joint_count();
     setup.nominal_period_s = 1.0 / run.rate_hz;
-    setup.sensor.noise_bound_rad = in.sensor.declared_noise_bound_rad();
-    setup.sensor.quantization_step_rad = in.sensor.declared_quantization_step_rad();
+    setup.sensor = describe_sensor(in.sensor);
     setup.parameter_values = in.configuration.parameter_values;
 
     EstimationRun estimation;
@@ -58,7 +59,10 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
 
     ScoringOptions scoring;
     scoring.warmup_samples = in.configuration.library->info().warmup_samples;
-    scoring.warmup_s = in.scoring.warmup_s;
+    scoring.warmup_s = in.log.time_s.empty()
+                           ? in.scoring.warmup_s
+                           : scoring_start_s(in.scoring.warmup_s, in.log.time_s.front(),
+                                             in.configuration.library->info().warmup_s);
     scoring.delay_search_min_s = in.scoring.delay_search_min_s;
     scoring.delay_search_max_s = in.scoring.delay_search_max_s;
     std::vector<JointScore> scores;

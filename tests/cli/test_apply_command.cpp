@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
@@ -235,6 +236,17 @@ TEST(ApplyCommand, EachUserErrorGivesAClearMessageANonZeroExitAndNoOutputFile) {
         {"update throws", "update_throws" + io + tp,
          "plugin 'update_throws' failed at t = 1 s: update_throws: deliberate failure on the "
          "third sample; nothing written to"},
+        {"uniform without bound", "setup_echo" + io + tp + " --noise-kind uniform",
+         "--noise-kind uniform needs --noise-bound D"},
+        {"uniform with a std", "setup_echo" + io + tp +
+                                   " --noise-kind uniform --noise-bound 0.1 --noise-std 0.05",
+         "leave out --noise-std"},
+        {"gaussian without std", "setup_echo" + io + tp + " --noise-kind gaussian",
+         "--noise-kind gaussian needs --noise-std SIGMA"},
+        {"none with a std", "setup_echo" + io + tp + " --noise-kind none --noise-std 0.1",
+         "--noise-kind none means no noise"},
+        {"negative std", "setup_echo" + io + tp + " --noise-std -1",
+         "--noise-std must be a finite number of radians >= 0, got -1"},
         {"output folder missing", "finite_difference -i " + q(good) + " -o " +
                                       q(dir / "missing" / "est.csv"),
          "cannot write '"},
@@ -280,6 +292,67 @@ TEST(ApplyCommand, MissingRequiredOptionsAreUsageErrors) {
     EXPECT_NE(format.exit_code, 0);
     EXPECT_NE(format.output.find("xml not in {auto,plain,rostopic}"), std::string::npos)
         << format.output;
+}
+
+// ABI 1.1: --noise-kind and --noise-std reach the plugin (noise_echo writes the kind as its
+// velocity and the standard deviation, -1 when unknown, as its acceleration).
+TEST(ApplyCommand, TheNoiseKindAndStandardDeviationReachThePlugin) {
+    ScratchDir dir;
+    const auto log = dir.write("log.csv", "t,q1\n0,1\n0.5,2\n");
+    const std::string base = "apply noise_echo --plugin-dir '" + kTestPlugins + "' -i " +
+                             q(log) + " -o " + q(dir / "est.csv");
+    const auto second_row = [&](const std::string& options) {
+        const CliResult r = run_cli(dir, base + options);
+        EXPECT_EQ(r.exit_code, 0) << options << "\n" << r.output;
+        const Csv csv = read_csv(dir / "est.csv");
+        return csv.rows.size() == 2 ? csv.rows[1] : std::vector<double>{};
+    };
+    EXPECT_EQ(second_row(""), (std::vector<double>{0.5, 2, 0, -1}));  // unknown
+    EXPECT_EQ(second_row(" --noise-bound 0.3"), (std::vector<double>{0.5, 2, 0, -1}));
+    EXPECT_EQ(second_row(" --noise-std 0.25"), (std::vector<double>{0.5, 2, 0, 0.25}));
+    EXPECT_EQ(second_row(" --noise-kind none"), (std::vector<double>{0.5, 2, 1, 0}));
+    const std::vector<double> uniform = second_row(" --noise-kind uniform --noise-bound 0.3");
+    ASSERT_EQ(uniform.size(), 4u);
+    EXPECT_EQ(uniform[2], 2.0);
+    EXPECT_NEAR(uniform[3], 0.3 / std::sqrt(3.0), 1e-15);
+    EXPECT_EQ(second_row(" --noise-kind gaussian --noise-std 0.125"),
+              (std::vector<double>{0.5, 2, 3, 0.125}));
+}
+
+// A whole-log estimator through apply: the same columns, exact on a parabola (order 2).
+TEST(ApplyCommand, RunsAWholeLogEstimatorAndWritesTheSameColumns) {
+    ScratchDir dir;
+    std::ostringstream text;
+    text << "t,q1,q2\n";
+    for (int k = 0; k < 50; ++k) {
+        const double t = k / 32.0;
+        text << t << "," << 3.0 * t * t << "," << 0.5 + t << "\n";
+    }
+    const auto log = dir.write("log.csv", text.str());
+    const CliResult r = run_cli(dir, "apply savitzky_golay_centred -i " + q(log) + " -o " +
+                                         q(dir / "est.csv") + " --set window_s=0.3");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("savitzky_golay_centred 1.0.0 (window_s=0.3;order=2)"),
+              std::string::npos)
+        << r.output;
+    const Csv csv = read_csv(dir / "est.csv");
+    ASSERT_EQ(csv.header, "t,q1,q2,qd1,qd2,qdd1,qdd2");
+    ASSERT_EQ(csv.rows.size(), 50u);
+    for (const auto& row : csv.rows) {
+        EXPECT_NEAR(row[3], 6.0 * row[0], 1e-9);
+        EXPECT_NEAR(row[4], 1.0, 1e-9);
+        EXPECT_NEAR(row[5], 6.0, 1e-6);
+    }
+}
+
+TEST(ApplyCommand, RunsAWholeLogEstimatorOnTheShippedRostopicLogWithGaps) {
+    ScratchDir dir;
+    const CliResult r = run_cli(dir, "apply savitzky_golay_centred -i '" ESTBENCH_SOURCE_DIR
+                                     "/examples/logs/wave_rostopic.csv' -o " +
+                                         q(dir / "est.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Csv csv = read_csv(dir / "est.csv");
+    EXPECT_EQ(csv.rows.size(), 298u);
 }
 
 }  // namespace
