@@ -323,6 +323,7 @@ TEST(ApplyCommand, TheNoiseKindAndStandardDeviationReachThePlugin) {
 TEST(ApplyCommand, RunsAWholeLogEstimatorAndWritesTheSameColumns) {
     ScratchDir dir;
     std::ostringstream text;
+    text.precision(17);
     text << "t,q1,q2\n";
     for (int k = 0; k < 50; ++k) {
         const double t = k / 32.0;
