@@ -1,6 +1,10 @@
 # End-to-end tests of the `estbench` binary (ESTBENCH_CLI), one file per subcommand.
 estbench_add_test(test_apply_command SOURCES test_apply_command.cpp)
-add_dependencies(test_apply_command estbench estbench_test_plugins finite_difference)
+add_dependencies(test_apply_command estbench estbench_test_plugins finite_difference
+  savitzky_golay_centred)
+estbench_add_test(test_plugins_command SOURCES test_plugins_command.cpp)
+add_dependencies(test_plugins_command estbench estbench_test_plugins finite_difference
+  savitzky_golay_centred)
 
 # `estbench apply -i BAG` against ROS's own `rostopic echo -p -b` CSV of the same bag.
 add_test(NAME cli.apply_rosbag
