@@ -6,3 +6,13 @@ target_compile_definitions(estimator_benchmarks PRIVATE
 add_dependencies(estimator_benchmarks finite_difference kalman foaw_endfit foaw_bestfit)
 set_target_properties(estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)
+
+# causal_estimator_benchmarks: the causal estimators of issue 8, kalman beside them for scale.
+add_executable(causal_estimator_benchmarks causal_estimator_benchmarks.cpp)
+target_link_libraries(causal_estimator_benchmarks PRIVATE estbench_plugin_host benchmark::benchmark)
+target_compile_definitions(causal_estimator_benchmarks PRIVATE
+  ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
+add_dependencies(causal_estimator_benchmarks kalman savitzky_golay alpha_beta_gamma
+  lowpass_difference levant_differentiator)
+set_target_properties(causal_estimator_benchmarks PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)

@@ -1,0 +1,3 @@
+estbench_add_plugin(levant_differentiator SOURCES levant_differentiator.cpp)
+target_include_directories(levant_differentiator PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+install(TARGETS levant_differentiator LIBRARY DESTINATION ${ESTBENCH_INSTALL_PLUGIN_DIR})
