@@ -26,18 +26,27 @@ using namespace estbench;
 
 constexpr const char* kId = "alpha_beta_gamma";
 
-// R: the parameter, or from the sensor: noise variance plus quantization step^2 / 12.
+// R: the parameter, or from the sensor: the noise's variance (its standard deviation when the
+// sensor gives one, ABI 1.1; else d^2/3 for a bound d) plus quantization step^2 / 12.
 double measurement_variance(const Setup& setup) {
     const double set = setup.parameter("r");
     if (set > 0.0) return set;
     const SensorInfo& sensor = setup.sensor();
+    const double s = sensor.quantization_step_rad.value_or(0.0);
+    if (sensor.noise_std_rad) {
+        const double r = *sensor.noise_std_rad * *sensor.noise_std_rad + s * s / 12.0;
+        if (!(r > 0.0))
+            throw std::invalid_argument(
+                "alpha_beta_gamma: the sensor declares no noise and no quantization, so R would "
+                "be 0; set r=<rad^2> or tracking_index=<value>");
+        return r;
+    }
     if (!sensor.noise_bound_rad && !sensor.quantization_step_rad)
         throw std::invalid_argument(
             "alpha_beta_gamma: no measurement variance: r = 0 and the sensor declares no noise "
             "bound; set r=<rad^2> or tracking_index=<value>, or give the sensor's noise bound "
             "(--noise-bound)");
     const double d = sensor.noise_bound_rad.value_or(0.0);
-    const double s = sensor.quantization_step_rad.value_or(0.0);
     const double r = d * d / 3.0 + s * s / 12.0;
     if (!(r > 0.0))
         throw std::invalid_argument(
@@ -73,11 +82,11 @@ public:
         info.parameters = {
             {"q_c", "(rad/s^3)^2/Hz", 0.5, 0.0, 1e15,
              "jerk noise density: per-step Q = diag(0, 0, q_c T), T the nominal period (0.5 is "
-             "the kalman plugin's q = 0.01 at 50 Hz)"},
+             "the kalman plugin's q = 0.01 at 50 Hz)", Tuning::log(1e-3, 1e4)},
             {"tracking_index", "", 0.0, 0.0, 1e6,
              "Lambda = sqrt(q) T^2 / sqrt(R); 0 = from q_c and R"},
             {"r", "rad^2", 0.0, 0.0, 1e6,
-             "measurement variance R; 0 = from the sensor: d^2/3 + step^2/12"},
+             "measurement variance R; 0 = from the sensor: sigma^2 (or d^2/3) + step^2/12"},
         };
         return info;
     }

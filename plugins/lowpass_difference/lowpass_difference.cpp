@@ -72,7 +72,8 @@ public:
         info.warmup_samples = 3;
         info.parameters = {
             {"cutoff_hz", "Hz", 5.0, 1e-6, 1e9,
-             "cutoff (-3 dB) frequency of the Butterworth low-pass; below half the nominal rate"},
+             "cutoff (-3 dB) frequency of the Butterworth low-pass; below half the nominal rate",
+             Tuning::log(0.2, 20.0)},
         };
         return info;
     }

@@ -138,6 +138,14 @@ TEST(AlphaBetaGammaPlugin, MeasurementVarianceFromSensorOrParameter) {
     RunOptions set_r;
     set_r.settings = {{"r", r}};
     EXPECT_NEAR(impulse_gain(set_r, period_s)[0], b[0], 1e-12);
+    // ABI 1.1: a sensor that gives the noise's standard deviation sets R = sigma^2 + s^2/12,
+    // whatever its bound says (a Gaussian sensor's bound is 3 sigma, not sqrt(3) sigma).
+    RunOptions gaussian = with_bound(0.03);
+    gaussian.sensor.noise_kind = ESTBENCH_NOISE_GAUSSIAN;
+    gaussian.sensor.noise_std_rad = 0.01;
+    RunOptions gaussian_r;
+    gaussian_r.settings = {{"r", 1e-4}};
+    EXPECT_NEAR(impulse_gain(gaussian, period_s)[0], impulse_gain(gaussian_r, period_s)[0], 1e-12);
     const Signal s = sample_signal(regular_times(3), parabola);
     expect_plugin_error(kId, s, RunOptions{}, "no measurement variance");
     expect_plugin_error(kId, s, with_bound(0.0), "R would be 0");
