@@ -28,7 +28,7 @@ public:
         info.reports_variance = false;
         info.warmup_samples = 3;
         info.parameters = {
-            {"lipschitz_bound", "rad/s^3", 100.0, 1e-9, 1e12,
+            {"lipschitz_bound", "rad/s^3", 30.0, 1e-9, 1e12,
              "L: bound of the third derivative |f'''| of each joint's position",
              Tuning::log(1.0, 1e5)},
         };

@@ -71,7 +71,7 @@ public:
         info.reports_variance = false;
         info.warmup_samples = 3;
         info.parameters = {
-            {"cutoff_hz", "Hz", 5.0, 1e-6, 1e9,
+            {"cutoff_hz", "Hz", 3.0, 1e-6, 1e9,
              "cutoff (-3 dB) frequency of the Butterworth low-pass; below half the nominal rate",
              Tuning::log(0.2, 20.0)},
         };

@@ -186,7 +186,7 @@ public:
         info.reports_variance = false;
         info.warmup_samples = 4;  // before p + 1 samples the fit has a lower degree
         info.parameters = {
-            {"window_s", "s", 0.2, 1e-6, 1e3,
+            {"window_s", "s", 0.4, 1e-6, 1e3,
              "window length: samples with t_k - t_j <= window_s are fitted (never fewer than "
              "order + 1 samples)", Tuning::log(0.02, 2.0)},
             {"order", "", 2.0, 2.0, 3.0, "polynomial order, 2 or 3", Tuning::integer(2.0, 3.0)},

@@ -26,7 +26,7 @@ TEST(LevantDifferentiatorPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     const PluginInfo& info = built_plugin(kId)->info();
     EXPECT_TRUE(info.is_causal);
     EXPECT_FALSE(info.reports_variance);
-    expect_declared_parameters(info, {{"lipschitz_bound", "rad/s^3", 100.0, 1e-9, 1e12}});
+    expect_declared_parameters(info, {{"lipschitz_bound", "rad/s^3", 30.0, 1e-9, 1e12}});
 }
 
 // A parabola has f''' = 0: once the differentiator has converged it stays exact, for regular,

@@ -25,7 +25,7 @@ TEST(LowpassDifferencePlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     const PluginInfo& info = built_plugin(kId)->info();
     EXPECT_TRUE(info.is_causal);
     EXPECT_FALSE(info.reports_variance);
-    expect_declared_parameters(info, {{"cutoff_hz", "Hz", 5.0, 1e-6, 1e9}});
+    expect_declared_parameters(info, {{"cutoff_hz", "Hz", 3.0, 1e-6, 1e9}});
 }
 
 // y_k = b0 x_k + b1 x_{k-1} + b2 x_{k-2} - a1 y_{k-1} - a2 y_{k-2} with K = tan(pi f_c T):

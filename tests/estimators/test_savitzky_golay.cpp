@@ -27,7 +27,7 @@ TEST(SavitzkyGolayPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     EXPECT_TRUE(info.is_causal);
     EXPECT_FALSE(info.reports_variance);
     EXPECT_EQ(info.warmup_samples, 4u);
-    expect_declared_parameters(info, {{"window_s", "s", 0.2, 1e-6, 1e3}, {"order", "", 2.0, 2.0, 3.0}});
+    expect_declared_parameters(info, {{"window_s", "s", 0.4, 1e-6, 1e3}, {"order", "", 2.0, 2.0, 3.0}});
 }
 
 double cubic(double t) { return 0.3 - 0.8 * t + 0.45 * t * t + 0.12 * t * t * t; }
