@@ -13,6 +13,6 @@ target_link_libraries(causal_estimator_benchmarks PRIVATE estbench_plugin_host b
 target_compile_definitions(causal_estimator_benchmarks PRIVATE
   ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
 add_dependencies(causal_estimator_benchmarks kalman savitzky_golay alpha_beta_gamma
-  lowpass_difference levant_differentiator)
+  butterworth_difference levant_differentiator)
 set_target_properties(causal_estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)

@@ -1,5 +1,5 @@
 // CPU cost of the causal estimators beyond the paper (savitzky_golay, alpha_beta_gamma,
-// lowpass_difference, levant_differentiator), with kalman beside them for scale: one
+// butterworth_difference, levant_differentiator), with kalman beside them for scale: one
 // EstimatorInstance::update of 6 joints per iteration, as the harness calls it, on a noisy sine
 // (uniform noise d = 0.026 rad) at 50 Hz, 1 kHz and 10 kHz; counter ns_per_joint_sample.
 //
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     const std::vector<Config> configs = {
         {"kalman", "kalman", {}},
         {"alpha_beta_gamma", "alpha_beta_gamma", {}},
-        {"lowpass_difference", "lowpass_difference", {}},
+        {"butterworth_difference", "butterworth_difference", {}},
         {"levant_differentiator", "levant_differentiator", {}},
         {"savitzky_golay_order2_0.2s", "savitzky_golay", {{"order", 2}, {"window_s", 0.2}}},
         {"savitzky_golay_order3_0.2s", "savitzky_golay", {{"order", 3}, {"window_s", 0.2}}},

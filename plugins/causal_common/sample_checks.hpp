@@ -1,5 +1,5 @@
 // Input checks and small helpers shared by the causal estimators savitzky_golay,
-// alpha_beta_gamma, lowpass_difference and levant_differentiator (header-only, public SDK only).
+// alpha_beta_gamma, butterworth_difference and levant_differentiator (header-only, public SDK only).
 #pragma once
 
 #include <estbench/estimator.hpp>

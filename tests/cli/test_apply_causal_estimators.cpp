@@ -1,5 +1,5 @@
 // `estbench apply` with each causal estimator of issue 8 (savitzky_golay, alpha_beta_gamma,
-// lowpass_difference, levant_differentiator), through the real binary, on the shipped example
+// butterworth_difference, levant_differentiator), through the real binary, on the shipped example
 // logs (plain and rostopic CSV) and on a rostopic log with dropped messages
 // (tests/fixtures/input/rostopic_gap.csv): exit 0, one finite estimate row per sample with the
 // documented header; on the gapped log, whose joints are ramps, Savitzky-Golay's velocities are
@@ -23,7 +23,7 @@ using testing::read_text;
 using testing::ScratchDir;
 
 const std::vector<std::string> kCausalEstimators = {"savitzky_golay", "alpha_beta_gamma",
-                                                    "lowpass_difference", "levant_differentiator"};
+                                                    "butterworth_difference", "levant_differentiator"};
 
 int run_cli(const ScratchDir& dir, const std::string& arguments, std::string& output) {
     const auto file = dir / "cli-output.txt";

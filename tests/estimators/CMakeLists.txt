@@ -20,8 +20,8 @@ foreach(name foaw_endfit foaw_bestfit foaw_window)
 endforeach()
 
 # The causal estimators beyond the paper (issue 8): savitzky_golay, alpha_beta_gamma,
-# lowpass_difference, levant_differentiator.
-foreach(name savitzky_golay alpha_beta_gamma lowpass_difference levant_differentiator)
+# butterworth_difference, levant_differentiator.
+foreach(name savitzky_golay alpha_beta_gamma butterworth_difference levant_differentiator)
   estbench_add_test(test_estimator_${name} SOURCES test_${name}.cpp LIBRARIES estbench_plugin_host)
   add_dependencies(test_estimator_${name} ${name})
   target_link_libraries(test_estimator_${name} PRIVATE Eigen3::Eigen)

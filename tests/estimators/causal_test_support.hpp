@@ -1,5 +1,5 @@
 // Helpers shared by the tests of the causal estimators beyond the paper (savitzky_golay,
-// alpha_beta_gamma, lowpass_difference, levant_differentiator).
+// alpha_beta_gamma, butterworth_difference, levant_differentiator).
 #pragma once
 
 #include "estimators/plugin_runner.hpp"

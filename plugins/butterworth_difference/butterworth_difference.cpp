@@ -10,7 +10,7 @@
 // function); on an irregular step or a gap it is the same analog filter driven by the input
 // interpolated linearly between the two samples.
 //   v_k = (p_k - p_{k-1}) / h1,  a_k = 2 (v_k - v_{k-1}) / (h1 + h2),  h1, h2 the last two steps
-// See docs/estimators/lowpass_difference.md.
+// See docs/estimators/butterworth_difference.md.
 #include "causal_common/sample_checks.hpp"
 
 #include <estbench/estimator.hpp>
@@ -25,7 +25,7 @@ namespace {
 
 using namespace estbench;
 
-constexpr const char* kId = "lowpass_difference";
+constexpr const char* kId = "butterworth_difference";
 
 // The Tustin step of the 2x2 state-space filter over one dt: x_k = D x_{k-1} + E (y_{k-1} + y_k).
 struct TustinStep {
@@ -52,13 +52,13 @@ double prewarped_cutoff(const Setup& setup) {
     const double cutoff_hz = setup.parameter("cutoff_hz");
     if (!(cutoff_hz * period_s < 0.5))
         throw std::invalid_argument(
-            "lowpass_difference: cutoff_hz = " + causal::number(cutoff_hz) +
+            "butterworth_difference: cutoff_hz = " + causal::number(cutoff_hz) +
             " Hz is not below the Nyquist frequency of the nominal rate (" +
             causal::number(0.5 / period_s) + " Hz)");
     return 2.0 / period_s * std::tan(std::numbers::pi * cutoff_hz * period_s);
 }
 
-class LowpassDifference final : public Estimator {
+class ButterworthDifference final : public Estimator {
 public:
     static EstimatorInfo info() {
         EstimatorInfo info;
@@ -78,7 +78,7 @@ public:
         return info;
     }
 
-    explicit LowpassDifference(const Setup& setup)
+    explicit ButterworthDifference(const Setup& setup)
         : omega_(prewarped_cutoff(setup)), step_(omega_, setup.nominal_period_s()),
           step_s_(setup.nominal_period_s()), state_(2 * setup.joint_count()),
           input_(setup.joint_count()), filtered_(setup.joint_count()),
@@ -139,4 +139,4 @@ private:
 
 }  // namespace
 
-ESTBENCH_PLUGIN(LowpassDifference)
+ESTBENCH_PLUGIN(ButterworthDifference)

@@ -1,4 +1,4 @@
-// lowpass_difference plugin, loaded through the host: on regular steps it equals the textbook
+// butterworth_difference plugin, loaded through the host: on regular steps it equals the textbook
 // pre-warped bilinear Butterworth biquad (written here from its coefficients) followed by
 // backward differences; -3 dB at the cutoff; ramps exact in steady state over irregular steps
 // and gaps; errors vanish on a sine as the noise does (cutoff raised with it); bad input.
@@ -12,7 +12,7 @@
 namespace estbench::test {
 namespace {
 
-constexpr const char* kId = "lowpass_difference";
+constexpr const char* kId = "butterworth_difference";
 
 RunOptions cutoff(double hz, double nominal_period_s = 0.0) {
     RunOptions options;
@@ -21,7 +21,7 @@ RunOptions cutoff(double hz, double nominal_period_s = 0.0) {
     return options;
 }
 
-TEST(LowpassDifferencePlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
+TEST(ButterworthDifferencePlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
     const PluginInfo& info = built_plugin(kId)->info();
     EXPECT_TRUE(info.is_causal);
     EXPECT_FALSE(info.reports_variance);
@@ -48,7 +48,7 @@ std::vector<double> textbook_biquad(const std::vector<double>& x, double cutoff_
     return y;
 }
 
-TEST(LowpassDifferencePlugin, EqualsTheTextbookBiquadAndBackwardDifferences) {
+TEST(ButterworthDifferencePlugin, EqualsTheTextbookBiquadAndBackwardDifferences) {
     for (double rate_hz : {50.0, 1000.0, 10000.0})
         for (double hz : {0.5, 5.0, 20.0}) {
             const double period_s = 1.0 / rate_hz;
@@ -71,7 +71,7 @@ TEST(LowpassDifferencePlugin, EqualsTheTextbookBiquadAndBackwardDifferences) {
 
 // Pre-warping puts the -3 dB point exactly at the cutoff, at the nominal rate: the amplitude
 // of the steady output (least-squares sine and cosine over 400 whole periods) is 1/sqrt(2).
-TEST(LowpassDifferencePlugin, GainIsMinus3dBAtTheCutoff) {
+TEST(ButterworthDifferencePlugin, GainIsMinus3dBAtTheCutoff) {
     const double rate_hz = 200.0, hz = 40.0;  // 5 samples per period: far from analog behaviour
     const double omega = 2 * std::numbers::pi * hz;
     const Signal s = sample_signal(regular_times(4000, 1.0 / rate_hz, 0.0),
@@ -89,7 +89,7 @@ TEST(LowpassDifferencePlugin, GainIsMinus3dBAtTheCutoff) {
 
 // A ramp's filtered signal is the ramp minus a constant lag once the start-up has decayed, for
 // any steps (the trapezoidal rule is exact on linear states): velocity exact, acceleration 0.
-TEST(LowpassDifferencePlugin, RampsAreDifferentiatedExactlyOverIrregularStepsAndGaps) {
+TEST(ButterworthDifferencePlugin, RampsAreDifferentiatedExactlyOverIrregularStepsAndGaps) {
     const Signal full = sample_signal(jittered_times(3000, 0.4, 6), ramp);
     const Signal s = drop_samples(full, {1000, 1001, 1002, 1003, 2000, 2500, 2501});
     const Trace out = run_plugin(kId, s, cutoff(5.0, kOddPeriod_s));
@@ -100,7 +100,7 @@ TEST(LowpassDifferencePlugin, RampsAreDifferentiatedExactlyOverIrregularStepsAnd
 }
 
 // As the noise goes to 0 the cutoff can rise (here f_c ~ d^(-1/3)), and the errors vanish.
-TEST(LowpassDifferencePlugin, ConvergesOnASineAsTheNoiseVanishes) {
+TEST(ButterworthDifferencePlugin, ConvergesOnASineAsTheNoiseVanishes) {
     const Sine sine;
     const std::vector<double> times = regular_times(20000, 1e-3, 0.0);
     double previous_velocity = 1e9, first_velocity = 0.0;
@@ -117,7 +117,7 @@ TEST(LowpassDifferencePlugin, ConvergesOnASineAsTheNoiseVanishes) {
     EXPECT_LT(previous_velocity, 0.05 * first_velocity);
 }
 
-TEST(LowpassDifferencePlugin, RefusesACutoffAtOrAboveNyquistAndBadSamples) {
+TEST(ButterworthDifferencePlugin, RefusesACutoffAtOrAboveNyquistAndBadSamples) {
     const Signal s = sample_signal(regular_times(3, 0.02, 0.0), ramp);
     expect_plugin_error(kId, s, cutoff(25.0), "Nyquist");
     expect_rejects_bad_samples(kId, cutoff(5.0));

@@ -1,0 +1,3 @@
+estbench_add_plugin(butterworth_difference SOURCES butterworth_difference.cpp)
+target_include_directories(butterworth_difference PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+install(TARGETS butterworth_difference LIBRARY DESTINATION ${ESTBENCH_INSTALL_PLUGIN_DIR})
