@@ -11,3 +11,7 @@ add_test(NAME cli.apply_rosbag
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_apply_rosbag.sh $<TARGET_FILE:estbench>)
 set_tests_properties(cli.apply_rosbag PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+estbench_add_test(test_apply_causal_estimators SOURCES test_apply_causal_estimators.cpp)
+add_dependencies(test_apply_causal_estimators estbench savitzky_golay alpha_beta_gamma
+  butterworth_difference levant_differentiator)
