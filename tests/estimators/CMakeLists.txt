@@ -1,12 +1,30 @@
 # Estimator plugins, each loaded from the build's plugin folder through the host, on analytic
 # and hand-made signals; plus the FOAW window logic on its own (the header-only foaw_common).
-set(estimator_plugin_targets finite_difference kalman foaw_endfit foaw_bestfit)
+set(estimator_plugin_targets finite_difference kalman kalman_cv kalman_cj foaw_endfit
+  foaw_bestfit)
 
-foreach(name finite_difference kalman foaw_endfit foaw_bestfit)
+foreach(name finite_difference kalman kalman_cv kalman_cj foaw_endfit foaw_bestfit)
   estbench_add_test(test_estimator_${name} SOURCES test_${name}.cpp LIBRARIES estbench_plugin_host)
   add_dependencies(test_estimator_${name} ${estimator_plugin_targets})
 endforeach()
-target_link_libraries(test_estimator_kalman PRIVATE Eigen3::Eigen)
+foreach(name kalman kalman_cv kalman_cj)
+  target_link_libraries(test_estimator_${name} PRIVATE Eigen3::Eigen)
+endforeach()
+
+# The 3-state kalman exactly as estbench 1.0 shipped it, in its own folder (not a shipped
+# plugin): test_kalman shows the refactored family member reproduces it bit for bit.
+set(ESTBENCH_FROZEN_PLUGIN_DIR ${CMAKE_BINARY_DIR}/frozen_plugins)
+estbench_add_plugin(kalman_1_0 SOURCES kalman_1_0/kalman_1_0.cpp
+  OUTPUT_DIRECTORY ${ESTBENCH_FROZEN_PLUGIN_DIR})
+target_link_libraries(kalman_1_0 PRIVATE Eigen3::Eigen)
+add_dependencies(test_estimator_kalman kalman_1_0)
+target_compile_definitions(test_estimator_kalman PRIVATE
+  ESTBENCH_FROZEN_PLUGIN_DIR="${ESTBENCH_FROZEN_PLUGIN_DIR}")
+
+# The family's Riccati solve and model, header-only (plugins/kalman_common), on their own.
+estbench_add_test(test_kalman_riccati SOURCES test_kalman_riccati.cpp)
+target_include_directories(test_kalman_riccati PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+target_link_libraries(test_kalman_riccati PRIVATE Eigen3::Eigen)
 
 estbench_add_test(test_estimator_foaw_window SOURCES test_foaw_window.cpp
   LIBRARIES estbench_plugin_host)

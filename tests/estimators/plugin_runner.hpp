@@ -95,8 +95,8 @@ inline RunOptions with_bound(double bound_rad, std::map<std::string, double> set
 inline double ramp(double t) { return 0.7 + 1.3 * t; }                      // rad; 1.3 rad/s
 inline double parabola(double t) { return -0.2 + 0.9 * t - 0.35 * t * t; }  // rad; -0.7 rad/s^2
 
-inline Trace run_plugin(const std::string& id, const Signal& signal, const RunOptions& options) {
-    auto plugin = built_plugin(id);
+inline Trace run_plugin(const std::shared_ptr<const PluginLibrary>& plugin, const Signal& signal,
+                        const RunOptions& options) {
     EstimatorSetup setup;
     setup.joint_count = signal.joints();
     setup.nominal_period_s = options.nominal_period_s > 0.0
@@ -132,6 +132,10 @@ inline Trace run_plugin(const std::string& id, const Signal& signal, const RunOp
         }
     }
     return trace;
+}
+
+inline Trace run_plugin(const std::string& id, const Signal& signal, const RunOptions& options) {
+    return run_plugin(built_plugin(id), signal, options);
 }
 
 // Times out of step with whole periods: t_k = t0 + k T, T = 0.0137 s, t0 = 0.3 s.

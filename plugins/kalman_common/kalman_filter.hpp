@@ -1,0 +1,276 @@
+// The causal Kalman filter of order N (2, 3 or 4 states), one instance per run, every joint
+// sharing the covariance recursion. Docs: docs/estimators.md and docs/estimators/<id>.md.
+//
+// Per sample: predict x- = F(dt) x, correct x = x- + K (y - x-[0]) per joint, with the gain K
+// from the covariance recursion (kalman_model.hpp), or, with steady_state = 1, from the
+// discrete algebraic Riccati solution for the nominal step T (riccati.hpp) once the recursion
+// has converged to it. Steady state holds while steps stay regular (|dt - T| <= 1e-7 T); an
+// irregular step or a gap goes back to the recursion, from the steady covariance, until it
+// has converged again. With steady_state = 1 the recursion uses T itself for regular steps (the
+// timestamps' rounding would otherwise keep it from converging); with steady_state = 0 it
+// uses every actual dt, exactly as the 3-state `kalman` always did.
+//
+// The per-joint work is structure-of-arrays over joints (one array per state), so the loop is
+// a few multiply-adds that the compiler vectorizes across joints.
+#pragma once
+
+#include "kalman_model.hpp"
+#include "kalman_setup.hpp"
+#include "riccati.hpp"
+
+#include <estbench/estimator.hpp>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace estbench::kalman {
+
+// How the recursion must agree with the Riccati solution before steady state takes over:
+// the gain within kSwitchTolerance (relative, per component), and the recursion no longer
+// moving (relative change per step within kStallTolerance: converged, or at its floating-
+// point floor, which for slow filters at high rates lies up to ~1e-10 from the exact limit).
+inline constexpr double kSwitchTolerance = 1e-9;
+inline constexpr double kStallTolerance = 1e-13;
+inline constexpr double kRegularStep = 1e-7;  // |dt - T| <= kRegularStep * T: a regular step
+
+template <int N>
+bool within(const Vector<N>& a, const Vector<N>& b, double relative) {
+    for (int i = 0; i < N; ++i)
+        if (!(std::fabs(a[i] - b[i]) <= relative * std::fabs(b[i]))) return false;
+    return true;
+}
+
+// The per-order text of the parameter list.
+struct OrderText {
+    const char* q_unit;      // unit of q: (highest state's unit)^2
+    const char* q_c_unit;    // unit of q_c
+    double q_default, q_c_default;
+    const char* q_doc;
+    const char* q_c_doc;
+};
+
+template <int N>
+std::vector<Parameter> family_parameters(const OrderText& text) {
+    std::vector<Parameter> parameters = {
+        {"q", text.q_unit, text.q_default, 0.0, 1e12, text.q_doc},
+        {"noise_model", "", 0.0, 0.0, 1.0,
+         "0 = the paper's per-step Q = diag(0, ..., q); 1 = continuous white noise on the "
+         "derivative of the highest state, density q_c"},
+        {"q_c", text.q_c_unit, text.q_c_default, 0.0, 1e15, text.q_c_doc},
+        {"r", "rad^2", 0.0, 0.0, 1e6,
+         "measurement variance R; 0 = from the sensor: d^2/3 + step^2/12"},
+        {"initial_velocity_std", "rad/s", 10.0, 0.0, 1e6,
+         "standard deviation of the initial velocity (0) in P0"},
+    };
+    if constexpr (N >= 3)
+        parameters.push_back({"initial_acceleration_std", "rad/s^2", 100.0, 0.0, 1e9,
+                              "standard deviation of the initial acceleration (0) in P0"});
+    if constexpr (N >= 4)
+        parameters.push_back({"initial_jerk_std", "rad/s^3", 1000.0, 0.0, 1e12,
+                              "standard deviation of the initial jerk (0) in P0"});
+    parameters.push_back({"steady_state", "", 1.0, 0.0, 1.0,
+                          "1 = the Riccati steady-state gain on regular steps once the "
+                          "recursion has converged (fast); 0 = the full recursion on every "
+                          "step (bit for bit the 3-state filter of estbench 1.0)"});
+    return parameters;
+}
+
+template <int N>
+class FamilyFilter {
+public:
+    static_assert(N >= 2 && N <= 4, "orders 2, 3 and 4");
+
+    FamilyFilter(const Setup& setup, std::string id)
+        : id_(std::move(id)), noise_(process_noise<N>(setup, id_)),
+          r_(measurement_variance(setup, id_)),
+          steady_enabled_(switch_parameter(setup, id_, "steady_state")),
+          period_s_(setup.nominal_period_s()), covariance_(initial_covariance<N>(setup, r_)),
+          initial_velocity_std_(setup.parameter("initial_velocity_std")) {
+        for (auto& state : state_) state.assign(setup.joint_count(), 0.0);
+        if constexpr (N == 2) previous_velocity_.assign(setup.joint_count(), 0.0);
+        if (steady_enabled_) {
+            if (!(period_s_ > 0.0) || !std::isfinite(period_s_))
+                throw std::invalid_argument(id_ + ": the nominal period must be positive and "
+                                                  "finite for steady_state = 1, got " +
+                                            number(period_s_) + " s");
+            steady_ = solve_steady_state<N>(transition<N>(period_s_), noise_.over(period_s_), r_);
+            if (!steady_.converged) steady_enabled_ = false;  // keep the exact recursion
+        }
+    }
+
+    const Matrix<N>& covariance() const { return covariance_; }
+    bool in_steady_state() const { return in_steady_; }
+
+    void update(const Sample& sample, Estimate& estimate) {
+        check(sample);
+        const std::size_t joints = state_[0].size();
+        if (!started_) {
+            for (std::size_t c = 0; c < joints; ++c) {
+                state_[0][c] = sample.position_rad[c];
+                for (int i = 1; i < N; ++i) state_[i][c] = 0.0;
+            }
+            started_ = true;
+            acceleration_variance_ = N == 2 ? 2.0 * initial_velocity_std_ *
+                                                  initial_velocity_std_ / (period_s_ * period_s_)
+                                            : 0.0;
+        } else {
+            const double dt = sample.time_s - previous_time_s_;
+            const bool regular =
+                steady_enabled_ && std::fabs(dt - period_s_) <= kRegularStep * period_s_;
+            Vector<N> gain;
+            [[maybe_unused]] const Matrix<N> before = covariance_;
+            if (in_steady_ && regular) {
+                gain = steady_.gain;
+            } else {
+                in_steady_ = false;
+                const double covariance_dt = regular ? period_s_ : dt;
+                if (covariance_dt != step_s_) {  // irregular steps rebuild F and Q
+                    step_s_ = covariance_dt;
+                    transition_ = transition<N>(covariance_dt);
+                    process_noise_ = noise_.over(covariance_dt);
+                }
+                gain = predict_and_correct<N>(covariance_, transition_, process_noise_, r_);
+                if (regular && within<N>(gain, steady_.gain, kSwitchTolerance) &&
+                    within<N>(gain, previous_gain_, kStallTolerance)) {
+                    in_steady_ = true;
+                    covariance_ = steady_.posterior;
+                    gain = steady_.gain;
+                }
+                previous_gain_ = gain;
+            }
+            if constexpr (N == 2) {
+                // Acceleration: the difference of successive posterior velocities. Its error
+                // variance is (P11_k + P11_k-1 - 2 C) / dt^2, C = cov(e_k, e_k-1) =
+                // [(I - K H) F P_k-1]_11 = P11 - K1 (P01 + dt P11) (of P_k-1).
+                const double cross =
+                    before(1, 1) - gain[1] * (before(0, 1) + dt * before(1, 1));
+                acceleration_variance_ =
+                    (covariance_(1, 1) + before(1, 1) - 2.0 * cross) / (dt * dt);
+                previous_velocity_ = state_[1];
+            }
+            correct_joints(dt, gain, sample.position_rad.data());
+            if constexpr (N == 2) {
+                const double inverse_dt = 1.0 / dt;
+                for (std::size_t c = 0; c < joints; ++c)
+                    estimate.acceleration_rad_s2[c] =
+                        (state_[1][c] - previous_velocity_[c]) * inverse_dt;
+            }
+        }
+        previous_time_s_ = sample.time_s;
+        write(estimate, !started_once_);
+        started_once_ = true;
+    }
+
+private:
+    // x- = F(dt) x and x = x- + K (y - x-[0]) for every joint: per state, the sum
+    // x_i + dt x_{i+1} + dt^2/2 x_{i+2} + ... left to right (the 3-state filter's order).
+    void correct_joints(double dt, const Vector<N>& gain, const double* __restrict y) {
+        const std::array<double, N> c = step_powers<N>(dt);
+        std::array<double*, N> x;
+        for (int i = 0; i < N; ++i) x[i] = state_[i].data();
+        const std::size_t joints = state_[0].size();
+        double k[N];
+        for (int i = 0; i < N; ++i) k[i] = gain[i];
+        if constexpr (N == 2) {
+            double* __restrict x0 = x[0];
+            double* __restrict x1 = x[1];
+            for (std::size_t j = 0; j < joints; ++j) {
+                const double angle = x0[j] + c[1] * x1[j];
+                const double innovation = y[j] - angle;
+                x0[j] = angle + k[0] * innovation;
+                x1[j] = x1[j] + k[1] * innovation;
+            }
+        } else if constexpr (N == 3) {
+            double* __restrict x0 = x[0];
+            double* __restrict x1 = x[1];
+            double* __restrict x2 = x[2];
+            for (std::size_t j = 0; j < joints; ++j) {
+                const double angle = x0[j] + c[1] * x1[j] + c[2] * x2[j];
+                const double velocity = x1[j] + c[1] * x2[j];
+                const double innovation = y[j] - angle;
+                x0[j] = angle + k[0] * innovation;
+                x1[j] = velocity + k[1] * innovation;
+                x2[j] += k[2] * innovation;
+            }
+        } else {
+            double* __restrict x0 = x[0];
+            double* __restrict x1 = x[1];
+            double* __restrict x2 = x[2];
+            double* __restrict x3 = x[3];
+            for (std::size_t j = 0; j < joints; ++j) {
+                const double angle = x0[j] + c[1] * x1[j] + c[2] * x2[j] + c[3] * x3[j];
+                const double velocity = x1[j] + c[1] * x2[j] + c[2] * x3[j];
+                const double acceleration = x2[j] + c[1] * x3[j];
+                const double innovation = y[j] - angle;
+                x0[j] = angle + k[0] * innovation;
+                x1[j] = velocity + k[1] * innovation;
+                x2[j] = acceleration + k[2] * innovation;
+                x3[j] += k[3] * innovation;
+            }
+        }
+    }
+
+    void write(Estimate& estimate, bool first) const {
+        const std::size_t joints = state_[0].size();
+        const double* x0 = state_[0].data();
+        const double* x1 = state_[1].data();
+        for (std::size_t c = 0; c < joints; ++c) {
+            estimate.position_rad[c] = x0[c];
+            estimate.velocity_rad_s[c] = x1[c];
+        }
+        if constexpr (N >= 3) {
+            const double* x2 = state_[2].data();
+            for (std::size_t c = 0; c < joints; ++c) estimate.acceleration_rad_s2[c] = x2[c];
+        } else if (first) {
+            for (std::size_t c = 0; c < joints; ++c) estimate.acceleration_rad_s2[c] = 0.0;
+        }
+        if (estimate.position_variance.empty()) return;
+        const double p0 = covariance_(0, 0), p1 = covariance_(1, 1);
+        double p2 = acceleration_variance_;
+        if constexpr (N >= 3) p2 = covariance_(2, 2);
+        for (std::size_t c = 0; c < joints; ++c) {
+            estimate.position_variance[c] = p0;
+            estimate.velocity_variance[c] = p1;
+            estimate.acceleration_variance[c] = p2;
+        }
+    }
+
+    void check(const Sample& sample) const {
+        if (!std::isfinite(sample.time_s))
+            throw std::invalid_argument(id_ + ": the timestamp is not finite");
+        if (started_ && !(sample.time_s > previous_time_s_))
+            throw std::invalid_argument(id_ + ": timestamps must strictly increase: t = " +
+                                        number(sample.time_s) + " s after " +
+                                        number(previous_time_s_) + " s");
+        for (std::size_t c = 0; c < sample.position_rad.size(); ++c)
+            if (!std::isfinite(sample.position_rad[c]))
+                throw std::invalid_argument(id_ + ": the position of joint " +
+                                            std::to_string(c + 1) + " is not finite at t = " +
+                                            number(sample.time_s) + " s");
+    }
+
+    std::string id_;
+    ProcessNoise<N> noise_;
+    double r_;  // rad^2
+    bool steady_enabled_;
+    double period_s_;
+    Matrix<N> covariance_;
+    double initial_velocity_std_;
+    Matrix<N> transition_ = Matrix<N>::Identity();
+    Matrix<N> process_noise_ = Matrix<N>::Zero();
+    double step_s_ = -1.0;  // the dt that transition_ and process_noise_ were built for
+    SteadyState<N> steady_{};
+    bool in_steady_ = false;
+    Vector<N> previous_gain_ = Vector<N>::Zero();
+    std::array<std::vector<double>, N> state_;  // per state, per joint (structure of arrays)
+    std::vector<double> previous_velocity_;     // order 2: for the acceleration difference
+    double acceleration_variance_ = 0.0;        // order 2
+    double previous_time_s_ = 0.0;
+    bool started_ = false;
+    bool started_once_ = false;
+};
+
+}  // namespace estbench::kalman
