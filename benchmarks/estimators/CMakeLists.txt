@@ -3,6 +3,7 @@ add_executable(estimator_benchmarks estimator_benchmarks.cpp)
 target_link_libraries(estimator_benchmarks PRIVATE estbench_plugin_host benchmark::benchmark)
 target_compile_definitions(estimator_benchmarks PRIVATE
   ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
-add_dependencies(estimator_benchmarks finite_difference kalman foaw_endfit foaw_bestfit)
+add_dependencies(estimator_benchmarks finite_difference kalman kalman_cv kalman_cj kalman_adaptive
+  foaw_endfit foaw_bestfit)
 set_target_properties(estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)

@@ -3,6 +3,7 @@
 //
 //   update/<plugin>/<rate>Hz       noisy signal (sine + uniform noise, d = 0.026 rad) at 50 Hz,
 //                                  1 kHz and 10 kHz; counter ns_per_joint_sample
+//   update/<kalman>_recursion/...  the Kalman family with steady_state = 0 (full recursion)
 //   worst_case/<foaw>/...cap<n>    FOAW at its window cap: a noise-free straight line, so
 //                                  every velocity window and every acceleration window passes;
 //                                  counters ns_per_joint_sample and ns_per_window_step (2 n
@@ -134,7 +135,8 @@ void register_case(const std::string& name, Case c) {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     const PluginCatalog catalog = PluginCatalog::discover({ESTBENCH_PLUGIN_DIR});
-    const std::vector<std::string> ids = {"finite_difference", "kalman", "foaw_endfit",
+    const std::vector<std::string> ids = {"finite_difference", "kalman",    "kalman_cv",
+                                          "kalman_cj",         "kalman_adaptive", "foaw_endfit",
                                           "foaw_bestfit"};
     for (const std::string& id : ids)
         if (!catalog.find(id)) {
@@ -152,6 +154,10 @@ int main(int argc, char** argv) {
             register_case("update/" + id + "/" + rate, {catalog.find(id), {}, paper_sensor, table});
         register_case("update/kalman_white_jerk/" + rate,
                       {catalog.find("kalman"), {{"noise_model", 1}}, paper_sensor, table});
+        // The Kalman family without the Riccati steady state: the full recursion every step.
+        for (const char* id : {"kalman_cv", "kalman", "kalman_cj"})
+            register_case("update/" + std::string(id) + "_recursion/" + rate,
+                          {catalog.find(id), {{"steady_state", 0}}, paper_sensor, table});
     }
 
     auto line = std::make_shared<const PositionTable>(straight_lines(50.0));

@@ -27,7 +27,7 @@ public:
              "noise_model 0: Q = diag(0, 0, q) per nominal step T (scaled by dt/T for other "
              "steps)",
              "noise_model 1: white-jerk spectral density; 0.5 gives the same filter as q = 0.01 "
-             "at 50 Hz"});
+             "at 50 Hz", 1e-8, 1e8});
         return info;
     }
 

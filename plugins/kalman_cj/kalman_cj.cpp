@@ -26,7 +26,7 @@ public:
              "noise_model 0: Q = diag(0, 0, 0, q) per nominal step T (scaled by dt/T for other "
              "steps)",
              "noise_model 1: white-snap spectral density; q_c = q / T gives the per-step "
-             "filter's noise rate"});
+             "filter's noise rate", 1e-6, 1e12});
         return info;
     }
 

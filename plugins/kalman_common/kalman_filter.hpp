@@ -2,9 +2,13 @@
 // sharing the covariance recursion. Docs: docs/estimators.md and docs/estimators/<id>.md.
 //
 // Per sample: predict x- = F(dt) x, correct x = x- + K (y - x-[0]) per joint, with the gain K
-// from the covariance recursion (kalman_model.hpp), or, with steady_state = 1, from the
-// discrete algebraic Riccati solution for the nominal step T (riccati.hpp) once the recursion
-// has converged to it. Steady state holds while steps stay regular (|dt - T| <= 1e-7 T); an
+// from the covariance recursion (kalman_model.hpp), or, with steady_state = 1, frozen once the
+// recursion has converged to the discrete algebraic Riccati solution for the nominal step T
+// (riccati.hpp): within 1e-9 of it and no longer moving (see kSwitchTolerance). The frozen gain and
+// covariance are the recursion's own last ones, not the Riccati solution itself: for slow
+// filters the recursion's floating-point limit lies up to ~1e-10 (relative) from the exact
+// solution, and freezing its own value keeps the outputs within 1e-12 of the full recursion.
+// Steady state holds while steps stay regular (|dt - T| <= 1e-7 T); an
 // irregular step or a gap goes back to the recursion, from the steady covariance, until it
 // has converged again. With steady_state = 1 the recursion uses T itself for regular steps (the
 // timestamps' rounding would otherwise keep it from converging); with steady_state = 0 it
@@ -28,12 +32,16 @@
 
 namespace estbench::kalman {
 
-// How the recursion must agree with the Riccati solution before steady state takes over:
-// the gain within kSwitchTolerance (relative, per component), and the recursion no longer
-// moving (relative change per step within kStallTolerance: converged, or at its floating-
-// point floor, which for slow filters at high rates lies up to ~1e-10 from the exact limit).
+// When the recursion (on regular steps) counts as converged and its gain is frozen: within
+// kSwitchTolerance of the Riccati gain (relative, per component), and either within 1e-12 of
+// it, or at a floating-point fixed point (the gain did not change at all), or quiet for
+// kQuietSteps steps (no component moved by more than kQuietTolerance relative: a limit cycle
+// in the last bits). For slow filters at high rates the recursion's floating-point limit lies
+// up to ~1e-10 from the exact Riccati solution, so it may never get within 1e-12 of it.
 inline constexpr double kSwitchTolerance = 1e-9;
-inline constexpr double kStallTolerance = 1e-13;
+inline constexpr double kExactTolerance = 1e-12;
+inline constexpr double kQuietTolerance = 1e-15;
+inline constexpr int kQuietSteps = 64;
 inline constexpr double kRegularStep = 1e-7;  // |dt - T| <= kRegularStep * T: a regular step
 
 template <int N>
@@ -50,12 +58,14 @@ struct OrderText {
     double q_default, q_c_default;
     const char* q_doc;
     const char* q_c_doc;
+    double q_low, q_high;    // the tuning range of q (log scale)
 };
 
 template <int N>
 std::vector<Parameter> family_parameters(const OrderText& text) {
     std::vector<Parameter> parameters = {
-        {"q", text.q_unit, text.q_default, 0.0, 1e12, text.q_doc},
+        {"q", text.q_unit, text.q_default, 0.0, 1e12, text.q_doc,
+         Tuning::log(text.q_low, text.q_high)},
         {"noise_model", "", 0.0, 0.0, 1.0,
          "0 = the paper's per-step Q = diag(0, ..., q); 1 = continuous white noise on the "
          "derivative of the highest state, density q_c"},
@@ -78,31 +88,96 @@ std::vector<Parameter> family_parameters(const OrderText& text) {
     return parameters;
 }
 
+// The covariance recursion shared by every joint, with the Riccati steady state on regular
+// steps: step(dt) returns the gain for the step, and leaves the posterior covariance, the
+// prior before it and the innovation variance H P- H' + R readable.
 template <int N>
-class FamilyFilter {
+class CovarianceTrack {
 public:
-    static_assert(N >= 2 && N <= 4, "orders 2, 3 and 4");
-
-    FamilyFilter(const Setup& setup, std::string id)
-        : id_(std::move(id)), noise_(process_noise<N>(setup, id_)),
-          r_(measurement_variance(setup, id_)),
-          steady_enabled_(switch_parameter(setup, id_, "steady_state")),
-          period_s_(setup.nominal_period_s()), covariance_(initial_covariance<N>(setup, r_)),
-          initial_velocity_std_(setup.parameter("initial_velocity_std")) {
-        for (auto& state : state_) state.assign(setup.joint_count(), 0.0);
-        if constexpr (N == 2) previous_velocity_.assign(setup.joint_count(), 0.0);
+    CovarianceTrack(const std::string& id, const ProcessNoise<N>& noise, double r,
+                    const Matrix<N>& initial, bool steady_enabled, double period_s)
+        : noise_(noise), r_(r), steady_enabled_(steady_enabled), period_s_(period_s),
+          covariance_(initial) {
         if (steady_enabled_) {
             if (!(period_s_ > 0.0) || !std::isfinite(period_s_))
-                throw std::invalid_argument(id_ + ": the nominal period must be positive and "
-                                                  "finite for steady_state = 1, got " +
+                throw std::invalid_argument(id + ": the nominal period must be positive and "
+                                                 "finite for steady_state = 1, got " +
                                             number(period_s_) + " s");
             steady_ = solve_steady_state<N>(transition<N>(period_s_), noise_.over(period_s_), r_);
             if (!steady_.converged) steady_enabled_ = false;  // keep the exact recursion
         }
     }
 
-    const Matrix<N>& covariance() const { return covariance_; }
+    Vector<N> step(double dt) {
+        if constexpr (N == 2) previous_ = covariance_;  // kalman_cv's acceleration needs it
+        const bool regular =
+            steady_enabled_ && std::fabs(dt - period_s_) <= kRegularStep * period_s_;
+        if (in_steady_ && regular) {
+            innovation_variance_ = frozen_innovation_variance_;
+            return frozen_gain_;
+        }
+        in_steady_ = false;
+        const double covariance_dt = regular ? period_s_ : dt;
+        if (covariance_dt != step_s_) {  // irregular steps rebuild F and Q
+            step_s_ = covariance_dt;
+            transition_ = transition<N>(covariance_dt);
+            process_noise_ = noise_.over(covariance_dt);
+        }
+        Vector<N> gain = predict_and_correct<N>(covariance_, transition_, process_noise_, r_,
+                                                &innovation_variance_);
+        quiet_steps_ = within<N>(gain, previous_gain_, kQuietTolerance) ? quiet_steps_ + 1 : 0;
+        if (regular && within<N>(gain, steady_.gain, kSwitchTolerance) &&
+            (gain == previous_gain_ || within<N>(gain, steady_.gain, kExactTolerance) ||
+             quiet_steps_ >= kQuietSteps)) {
+            in_steady_ = true;  // from now on: this gain, P and S, until an irregular step
+            frozen_gain_ = gain;
+            frozen_innovation_variance_ = innovation_variance_;
+        }
+        previous_gain_ = gain;
+        return gain;
+    }
+
+    const Matrix<N>& covariance() const { return covariance_; }   // posterior P_k
+    const Matrix<N>& previous() const { return previous_; }       // P_k-1 (order 2 only)
+    double innovation_variance() const { return innovation_variance_; }
     bool in_steady_state() const { return in_steady_; }
+    const SteadyState<N>& riccati() const { return steady_; }
+    double r() const { return r_; }
+
+private:
+    ProcessNoise<N> noise_;
+    double r_;
+    bool steady_enabled_;
+    double period_s_;
+    Matrix<N> covariance_, previous_;
+    Matrix<N> transition_ = Matrix<N>::Identity();
+    Matrix<N> process_noise_ = Matrix<N>::Zero();
+    double step_s_ = -1.0;  // the dt that transition_ and process_noise_ were built for
+    SteadyState<N> steady_{};
+    bool in_steady_ = false;
+    Vector<N> previous_gain_ = Vector<N>::Zero();
+    double innovation_variance_ = 0.0;
+    int quiet_steps_ = 0;
+    Vector<N> frozen_gain_ = Vector<N>::Zero();
+    double frozen_innovation_variance_ = 0.0;
+};
+
+template <int N>
+class FamilyFilter {
+public:
+    static_assert(N >= 2 && N <= 4, "orders 2, 3 and 4");
+
+    FamilyFilter(const Setup& setup, std::string id)
+        : id_(std::move(id)), track_(id_, process_noise<N>(setup, id_),
+                                     measurement_variance(setup, id_),
+                                     initial_covariance<N>(setup, measurement_variance(setup, id_)),
+                                     switch_parameter(setup, id_, "steady_state"),
+                                     setup.nominal_period_s()),
+          period_s_(setup.nominal_period_s()),
+          initial_velocity_std_(setup.parameter("initial_velocity_std")) {
+        for (auto& state : state_) state.assign(setup.joint_count(), 0.0);
+        if constexpr (N == 2) previous_velocity_.assign(setup.joint_count(), 0.0);
+    }
 
     void update(const Sample& sample, Estimate& estimate) {
         check(sample);
@@ -118,29 +193,9 @@ public:
                                             : 0.0;
         } else {
             const double dt = sample.time_s - previous_time_s_;
-            const bool regular =
-                steady_enabled_ && std::fabs(dt - period_s_) <= kRegularStep * period_s_;
-            Vector<N> gain;
-            [[maybe_unused]] const Matrix<N> before = covariance_;
-            if (in_steady_ && regular) {
-                gain = steady_.gain;
-            } else {
-                in_steady_ = false;
-                const double covariance_dt = regular ? period_s_ : dt;
-                if (covariance_dt != step_s_) {  // irregular steps rebuild F and Q
-                    step_s_ = covariance_dt;
-                    transition_ = transition<N>(covariance_dt);
-                    process_noise_ = noise_.over(covariance_dt);
-                }
-                gain = predict_and_correct<N>(covariance_, transition_, process_noise_, r_);
-                if (regular && within<N>(gain, steady_.gain, kSwitchTolerance) &&
-                    within<N>(gain, previous_gain_, kStallTolerance)) {
-                    in_steady_ = true;
-                    covariance_ = steady_.posterior;
-                    gain = steady_.gain;
-                }
-                previous_gain_ = gain;
-            }
+            const Vector<N> gain = track_.step(dt);
+            [[maybe_unused]] const Matrix<N>& before = track_.previous();
+            [[maybe_unused]] const Matrix<N>& posterior = track_.covariance();
             if constexpr (N == 2) {
                 // Acceleration: the difference of successive posterior velocities. Its error
                 // variance is (P11_k + P11_k-1 - 2 C) / dt^2, C = cov(e_k, e_k-1) =
@@ -148,7 +203,7 @@ public:
                 const double cross =
                     before(1, 1) - gain[1] * (before(0, 1) + dt * before(1, 1));
                 acceleration_variance_ =
-                    (covariance_(1, 1) + before(1, 1) - 2.0 * cross) / (dt * dt);
+                    (posterior(1, 1) + before(1, 1) - 2.0 * cross) / (dt * dt);
                 previous_velocity_ = state_[1];
             }
             correct_joints(dt, gain, sample.position_rad.data());
@@ -228,9 +283,10 @@ private:
             for (std::size_t c = 0; c < joints; ++c) estimate.acceleration_rad_s2[c] = 0.0;
         }
         if (estimate.position_variance.empty()) return;
-        const double p0 = covariance_(0, 0), p1 = covariance_(1, 1);
+        const Matrix<N>& posterior = track_.covariance();
+        const double p0 = posterior(0, 0), p1 = posterior(1, 1);
         double p2 = acceleration_variance_;
-        if constexpr (N >= 3) p2 = covariance_(2, 2);
+        if constexpr (N >= 3) p2 = posterior(2, 2);
         for (std::size_t c = 0; c < joints; ++c) {
             estimate.position_variance[c] = p0;
             estimate.velocity_variance[c] = p1;
@@ -253,18 +309,9 @@ private:
     }
 
     std::string id_;
-    ProcessNoise<N> noise_;
-    double r_;  // rad^2
-    bool steady_enabled_;
+    CovarianceTrack<N> track_;
     double period_s_;
-    Matrix<N> covariance_;
     double initial_velocity_std_;
-    Matrix<N> transition_ = Matrix<N>::Identity();
-    Matrix<N> process_noise_ = Matrix<N>::Zero();
-    double step_s_ = -1.0;  // the dt that transition_ and process_noise_ were built for
-    SteadyState<N> steady_{};
-    bool in_steady_ = false;
-    Vector<N> previous_gain_ = Vector<N>::Zero();
     std::array<std::vector<double>, N> state_;  // per state, per joint (structure of arrays)
     std::vector<double> previous_velocity_;     // order 2: for the acceleration difference
     double acceleration_variance_ = 0.0;        // order 2

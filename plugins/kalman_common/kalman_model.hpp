@@ -83,12 +83,14 @@ struct ProcessNoise {
 };
 
 // Predicts P over dt and corrects it with a position measurement of variance r, in Joseph
-// form (stays symmetric positive definite over millions of steps). Returns the gain K.
+// form (stays symmetric positive definite over millions of steps). Returns the gain K, and
+// H P- H' + R in *innovation_variance_out when given.
 template <int N>
 Vector<N> predict_and_correct(Matrix<N>& covariance, const Matrix<N>& f, const Matrix<N>& q,
-                              double r) {
+                              double r, double* innovation_variance_out = nullptr) {
     const Matrix<N> prior = f * covariance * f.transpose() + q;
     const double innovation_variance = prior(0, 0) + r;
+    if (innovation_variance_out != nullptr) *innovation_variance_out = innovation_variance;
     const Vector<N> gain = prior.col(0) / innovation_variance;
     Matrix<N> i_minus_kh = Matrix<N>::Identity();
     i_minus_kh.col(0) -= gain;

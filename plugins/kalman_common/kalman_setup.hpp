@@ -21,20 +21,44 @@ inline std::string number(double value) {
 }
 
 // R: the parameter r when set; else the sensor's noise variance plus the quantization's s^2/12.
-// The noise variance is d^2/3 for uniform noise on [-d, d] (computed from the bound, as the
-// 3-state filter always did), or sigma^2 when the sensor gives its standard deviation.
+// The noise variance: sigma^2 for Gaussian noise (ABI 1.1's noise_std_rad); d^2/3 for uniform
+// noise on [-d, d], computed from the bound as the 3-state filter always did (so its R stays
+// bit for bit the same), or sigma^2 when only the standard deviation is known; 0 for a sensor
+// that says it has no noise (quantization only); and, from a host that does not say the kind
+// (ABI 1.0), d^2/3 from the bound as before.
 inline double measurement_variance(const Setup& setup, const std::string& id) {
     const double set = setup.parameter("r");
     if (set > 0.0) return set;
     const SensorInfo& sensor = setup.sensor();
-    if (!sensor.noise_bound_rad && !sensor.quantization_step_rad)
-        throw std::invalid_argument(
-            id + ": no measurement variance: r = 0 and the sensor declares no noise bound; set "
-                 "r=<rad^2> (e.g. --set r=0.000225) or give the sensor's noise bound "
-                 "(--noise-bound)");
-    const double d = sensor.noise_bound_rad.value_or(0.0);
+    double noise = 0.0;
+    switch (sensor.noise_kind) {
+        case NoiseKind::Gaussian:
+            if (!sensor.noise_std_rad)
+                throw std::invalid_argument(id + ": the sensor's noise is Gaussian but its "
+                                                 "standard deviation is unknown; set r=<rad^2>");
+            noise = *sensor.noise_std_rad * *sensor.noise_std_rad;
+            break;
+        case NoiseKind::None:
+            noise = 0.0;
+            break;
+        case NoiseKind::Uniform:
+            if (!sensor.noise_bound_rad && sensor.noise_std_rad) {
+                noise = *sensor.noise_std_rad * *sensor.noise_std_rad;
+                break;
+            }
+            [[fallthrough]];
+        case NoiseKind::Unknown:
+        default:
+            if (!sensor.noise_bound_rad && !sensor.quantization_step_rad)
+                throw std::invalid_argument(
+                    id + ": no measurement variance: r = 0 and the sensor declares no noise "
+                         "bound; set r=<rad^2> (e.g. --set r=0.000225) or give the sensor's "
+                         "noise bound (--noise-bound)");
+            const double d = sensor.noise_bound_rad.value_or(0.0);
+            noise = d * d / 3.0;
+    }
     const double s = sensor.quantization_step_rad.value_or(0.0);
-    const double r = d * d / 3.0 + s * s / 12.0;
+    const double r = noise + s * s / 12.0;
     if (!(r > 0.0))
         throw std::invalid_argument(
             id + ": the sensor declares no noise and no quantization, so R would be 0; set "

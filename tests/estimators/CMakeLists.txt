@@ -1,13 +1,14 @@
 # Estimator plugins, each loaded from the build's plugin folder through the host, on analytic
 # and hand-made signals; plus the FOAW window logic on its own (the header-only foaw_common).
-set(estimator_plugin_targets finite_difference kalman kalman_cv kalman_cj foaw_endfit
-  foaw_bestfit)
+set(estimator_plugin_targets finite_difference kalman kalman_cv kalman_cj kalman_adaptive
+  foaw_endfit foaw_bestfit)
 
-foreach(name finite_difference kalman kalman_cv kalman_cj foaw_endfit foaw_bestfit)
+foreach(name finite_difference kalman kalman_cv kalman_cj kalman_adaptive foaw_endfit
+    foaw_bestfit)
   estbench_add_test(test_estimator_${name} SOURCES test_${name}.cpp LIBRARIES estbench_plugin_host)
   add_dependencies(test_estimator_${name} ${estimator_plugin_targets})
 endforeach()
-foreach(name kalman kalman_cv kalman_cj)
+foreach(name kalman kalman_cv kalman_cj kalman_adaptive)
   target_link_libraries(test_estimator_${name} PRIVATE Eigen3::Eigen)
 endforeach()
 
@@ -36,3 +37,10 @@ target_include_directories(test_estimator_foaw_window PRIVATE ${PROJECT_SOURCE_D
 foreach(name foaw_endfit foaw_bestfit foaw_window)
   target_compile_options(test_estimator_${name} PRIVATE -ffp-contract=off)
 endforeach()
+
+# The Kalman family's RTS smoother algorithm (header-only) against a dense batch solve.
+estbench_add_test(test_estimator_kalman_rts SOURCES test_kalman_rts.cpp
+  LIBRARIES estbench_plugin_host)
+target_include_directories(test_estimator_kalman_rts PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+target_link_libraries(test_estimator_kalman_rts PRIVATE Eigen3::Eigen)
+add_dependencies(test_estimator_kalman_rts ${estimator_plugin_targets} kalman_rts)

@@ -1,6 +1,9 @@
-// kalman plugin, loaded through the host: the steady state of estimators.md, exact tracking of
+// kalman plugin (the family's 3-state member), loaded through the host: bit for bit the
+// estbench 1.0 filter (a frozen copy built from its 1.0 source) with steady_state = 0 and to
+// 1e-12 with the Riccati steady state, the steady state of estimators.md, exact tracking of
 // parabolas (the triple integrator's model), the covariance recursion over irregular steps and
 // gaps for both noise models, R and P0 from the sensor and the parameters, and bad input.
+#include "estimators/kalman_family_checks.hpp"
 #include "estimators/plugin_runner.hpp"
 
 #include <Eigen/Core>
@@ -8,7 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 
 namespace estbench::test {
 namespace {
@@ -32,6 +38,7 @@ TEST(KalmanPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
         {"r", "rad^2", 0.0, 0.0, 1e6},
         {"initial_velocity_std", "rad/s", 10.0, 0.0, 1e6},
         {"initial_acceleration_std", "rad/s^2", 100.0, 0.0, 1e9},
+        {"steady_state", "", 1.0, 0.0, 1.0},
     });
 }
 
@@ -257,6 +264,188 @@ TEST(KalmanPlugin, JointsAreIndependent) {
         EXPECT_EQ(alone.velocity[0], all.velocity[c]) << "joint " << c;
         EXPECT_EQ(alone.acceleration[0], all.acceleration[c]) << "joint " << c;
         EXPECT_EQ(alone.velocity_variance[0], all.velocity_variance[c]) << "joint " << c;
+    }
+}
+
+// The frozen estbench 1.0 kalman (tests/estimators/kalman_1_0), built into its own folder.
+std::shared_ptr<const PluginLibrary> kalman_1_0() {
+    static const PluginCatalog catalog = PluginCatalog::discover({ESTBENCH_FROZEN_PLUGIN_DIR});
+    auto plugin = catalog.find("kalman_1_0");
+    if (!plugin) throw std::runtime_error("kalman_1_0 not found in " ESTBENCH_FROZEN_PLUGIN_DIR);
+    return plugin;
+}
+
+// Six noisy joints (sines, uniform noise d or quantized to step s) at the given times.
+Signal six_noisy_joints(const std::vector<double>& times, double bound_rad, double step_rad) {
+    Signal s;
+    s.time_s = times;
+    for (std::size_t c = 0; c < 6; ++c) {
+        UniformNoise noise(bound_rad, 40 + c);
+        std::vector<double> y;
+        const double joint = static_cast<double>(c);
+        for (double t : times) {
+            double value = (0.5 + 0.1 * joint) * std::sin((1.0 + 0.3 * joint) * t + joint);
+            if (step_rad > 0.0) value = step_rad * std::round(value / step_rad);
+            y.push_back(value + noise());
+        }
+        s.position_rad.push_back(y);
+    }
+    return s;
+}
+
+// Times as the harness makes them: k / rate.
+std::vector<double> harness_times(std::size_t n, double rate_hz) {
+    std::vector<double> t(n);
+    for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) / rate_hz;
+    return t;
+}
+
+double max_difference(const std::vector<std::vector<double>>& a,
+                      const std::vector<std::vector<double>>& b) {
+    double worst = 0.0;
+    for (std::size_t c = 0; c < a.size(); ++c)
+        for (std::size_t k = 0; k < a[c].size(); ++k)
+            worst = std::max(worst, std::fabs(a[c][k] - b[c][k]));
+    return worst;
+}
+
+struct SensorCase {
+    const char* name;
+    double bound_rad, step_rad;
+};
+constexpr SensorCase kSensors[] = {{"paper", 0.026, 0.0}, {"encoder", 0.0, 1.7044e-6}};
+
+RunOptions sensor_options(const SensorCase& sensor, std::map<std::string, double> settings) {
+    RunOptions options;
+    if (sensor.bound_rad > 0.0) options.sensor.noise_bound_rad = sensor.bound_rad;
+    if (sensor.step_rad > 0.0) options.sensor.quantization_step_rad = sensor.step_rad;
+    options.settings = std::move(settings);
+    return options;
+}
+
+void expect_identical(const Trace& a, const Trace& b) {
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.velocity, b.velocity);
+    EXPECT_EQ(a.acceleration, b.acceleration);
+    EXPECT_EQ(a.position_variance, b.position_variance);
+    EXPECT_EQ(a.velocity_variance, b.velocity_variance);
+    EXPECT_EQ(a.acceleration_variance, b.acceleration_variance);
+}
+
+// steady_state = 0: every output, bit for bit, over regular (harness) times, jittered times
+// and gaps, both noise models, both sensors, several q.
+TEST(KalmanPlugin, WithoutSteadyStateReproducesEstbench10BitForBit) {
+    for (const SensorCase& sensor : kSensors) {
+        for (double rate_hz : {50.0, 1000.0}) {
+            const Signal regular = six_noisy_joints(harness_times(3000, rate_hz), sensor.bound_rad,
+                                                    sensor.step_rad);
+            const Signal gaps = drop_samples(
+                six_noisy_joints(jittered_times(3000, 0.3, 7, 1.0 / rate_hz, 0.0),
+                                 sensor.bound_rad, sensor.step_rad),
+                {100, 101, 102, 900, 2000, 2001});
+            for (const Signal* s : {&regular, &gaps})
+                for (double model : {0.0, 1.0})
+                    for (double q : {1e-4, 0.01, 10.0}) {
+                        SCOPED_TRACE(::testing::Message() << sensor.name << " " << rate_hz
+                                     << " Hz model " << model << " q " << q);
+                        const std::map<std::string, double> set = {
+                            {"noise_model", model}, {"q", q}, {"q_c", q * rate_hz}};
+                        RunOptions options = sensor_options(sensor, set);
+                        options.nominal_period_s = 1.0 / rate_hz;
+                        const Trace old = run_plugin(kalman_1_0(), *s, options);
+                        options.settings["steady_state"] = 0.0;
+                        expect_identical(run_plugin(kId, *s, options), old);
+                    }
+        }
+    }
+}
+
+double largest(const std::vector<std::vector<double>>& a) {
+    double worst = 0.0;
+    for (const auto& joint : a)
+        for (double v : joint) worst = std::max(worst, std::fabs(v));
+    return worst;
+}
+
+// The largest difference relative to the largest value of the 1.0 output.
+double relative_difference(const std::vector<std::vector<double>>& now,
+                           const std::vector<std::vector<double>>& old) {
+    return max_difference(now, old) / largest(old);
+}
+
+// steady_state = 1 (the default) against the 1.0 filter, on exactly regular steps
+// (T = 2^-6 s, every time exact in binary): every output within 1e-12 of the 1.0 output's
+// scale on the paper's sensor. On the encoder (R = 2.4e-13 rad^2) the 1.0 recursion itself
+// cycles in its last ~1e-9 once converged (Joseph form with K0 = 1 - 1e-7), so there the
+// bound is 1e-9. On the harness's k / rate times, where the 1.0 recursion follows the
+// timestamps' last-bit rounding, the differences are printed and bounded at 1e-9.
+TEST(KalmanPlugin, SteadyStateEqualsTheRecursionTo1e12) {
+    for (const SensorCase& sensor : kSensors) {
+        const double bound = sensor.bound_rad > 0.0 ? 1e-12 : 1e-9;
+        for (double model : {0.0, 1.0}) {
+            for (double q : {1e-4, 0.01, 10.0}) {
+                SCOPED_TRACE(::testing::Message() << sensor.name << " model " << model << " q "
+                                                  << q);
+                const double period = 0x1p-6;
+                const Signal s = six_noisy_joints(regular_times(20000, period, 0.0),
+                                                  sensor.bound_rad, sensor.step_rad);
+                RunOptions options =
+                    sensor_options(sensor, {{"noise_model", model}, {"q", q}, {"q_c", q / period}});
+                const Trace old = run_plugin(kalman_1_0(), s, options);
+                const Trace now = run_plugin(kId, s, options);
+                const double differences[] = {
+                    relative_difference(now.position, old.position),
+                    relative_difference(now.velocity, old.velocity),
+                    relative_difference(now.acceleration, old.acceleration),
+                    relative_difference(now.position_variance, old.position_variance),
+                    relative_difference(now.velocity_variance, old.velocity_variance),
+                    relative_difference(now.acceleration_variance, old.acceleration_variance)};
+                std::cout << sensor.name << " model " << model << " q " << q
+                          << ": relative differences (x, v, a, Px, Pv, Pa)";
+                for (double d : differences) {
+                    std::cout << " " << d;
+                    EXPECT_LE(d, bound);
+                }
+                std::cout << "\n";
+                // Steady state took over: the reported variance is constant at the end.
+                EXPECT_EQ(now.velocity_variance[0][19000], now.velocity_variance[0][19999]);
+            }
+        }
+    }
+    for (double rate_hz : {50.0, 1000.0, 10000.0}) {
+        const Signal s = six_noisy_joints(harness_times(30000, rate_hz), 0.026, 0.0);
+        RunOptions options = with_bound(0.026);
+        options.nominal_period_s = 1.0 / rate_hz;
+        const Trace old = run_plugin(kalman_1_0(), s, options);
+        const Trace now = run_plugin(kId, s, options);
+        std::cout << rate_hz << " Hz, k/rate times: relative differences position "
+                  << relative_difference(now.position, old.position) << ", velocity "
+                  << relative_difference(now.velocity, old.velocity) << ", acceleration "
+                  << relative_difference(now.acceleration, old.acceleration) << "\n";
+        EXPECT_LE(relative_difference(now.velocity, old.velocity), 1e-9);
+        EXPECT_LE(relative_difference(now.acceleration, old.acceleration), 1e-9);
+    }
+}
+
+// Data drawn from the model itself (per-step white jerk q, Gaussian R): each reported
+// variance matches the actual squared error on average (NEES near 1), with and without the
+// steady state.
+TEST(KalmanPlugin, VariancesAreConsistentOnDataDrawnFromTheModel) {
+    const double period = 0.02, q = 0.05, r = 1e-4;
+    const ModelData data = draw_from_model(3, 6, 6000, period, q, r, 2024);
+    for (double steady : {0.0, 1.0}) {
+        RunOptions options;
+        options.settings = {{"q", q}, {"r", r}, {"steady_state", steady}};
+        const Trace out = run_plugin(kId, data.measured, options);
+        const double p = nees(out.position, data.position, out.position_variance, 200);
+        const double v = nees(out.velocity, data.velocity, out.velocity_variance, 200);
+        const double a = nees(out.acceleration, data.acceleration, out.acceleration_variance, 200);
+        std::cout << "NEES (steady_state " << steady << "): position " << p << ", velocity " << v
+                  << ", acceleration " << a << "\n";
+        for (double value : {p, v, a}) {
+            EXPECT_GT(value, 0.9);
+            EXPECT_LT(value, 1.1);
+        }
     }
 }
 
