@@ -135,7 +135,10 @@ private:
             for (std::size_t m = 1; m < models; ++m) best = std::max(best, log_weight_[m * joints + c]);
             double sum = 0.0;
             for (std::size_t m = 0; m < models; ++m) {
-                const double w = std::exp(log_weight_[m * joints + c] - best);
+                // Below e^-40 of the best a weight is 0 to double precision in the sum:
+                // skipping its exp keeps the cost to the few models that matter.
+                const double d = log_weight_[m * joints + c] - best;
+                const double w = d < -40.0 ? 0.0 : std::exp(d);
                 weight_[m * joints + c] = w;
                 sum += w;
             }

@@ -26,7 +26,7 @@ public:
             {"(rad/s)^2", "(rad/s^2)^2/Hz", 1e-4, 5e-3,
              "noise_model 0: Q = diag(0, q) per nominal step T (scaled by dt/T for other steps)",
              "noise_model 1: white-acceleration spectral density; q_c = q / T gives the per-step "
-             "filter's noise rate", 1e-10, 1e4});
+             "filter's noise rate", 1e-10, 1e10});
         return info;
     }
 

@@ -373,15 +373,30 @@ double relative_difference(const std::vector<std::vector<double>>& now,
     return max_difference(now, old) / largest(old);
 }
 
+// For variances, which start at P0 (1e4 rad^2/s^4): from sample `from` on, relative to the
+// 1.0 filter's last value.
+double variance_difference(const std::vector<std::vector<double>>& now,
+                           const std::vector<std::vector<double>>& old, std::size_t from) {
+    double worst = 0.0;
+    for (std::size_t c = 0; c < old.size(); ++c)
+        for (std::size_t k = from; k < old[c].size(); ++k)
+            worst = std::max(worst, std::fabs(now[c][k] - old[c][k]) / old[c].back());
+    return worst;
+}
+
 // steady_state = 1 (the default) against the 1.0 filter, on exactly regular steps
 // (T = 2^-6 s, every time exact in binary): every output within 1e-12 of the 1.0 output's
 // scale on the paper's sensor. On the encoder (R = 2.4e-13 rad^2) the 1.0 recursion itself
 // cycles in its last ~1e-9 once converged (Joseph form with K0 = 1 - 1e-7), so there the
-// bound is 1e-9. On the harness's k / rate times, where the 1.0 recursion follows the
-// timestamps' last-bit rounding, the differences are printed and bounded at 1e-9.
+// bound is 1e-9 (and 1e-6 for the variances, relative to their own steady values). The
+// variances on the paper sensor: within 2e-12 of their steady values (measured 1.03e-12: the
+// 1.0 recursion still creeps after the freeze for the slowest filter, q = 1e-4). On the
+// harness's k / rate times, where the 1.0 recursion follows the timestamps' last-bit
+// rounding, the differences are printed and bounded at 1e-9.
 TEST(KalmanPlugin, SteadyStateEqualsTheRecursionTo1e12) {
     for (const SensorCase& sensor : kSensors) {
         const double bound = sensor.bound_rad > 0.0 ? 1e-12 : 1e-9;
+        const double variance_bound = sensor.bound_rad > 0.0 ? 2e-12 : 1e-6;
         for (double model : {0.0, 1.0}) {
             for (double q : {1e-4, 0.01, 10.0}) {
                 SCOPED_TRACE(::testing::Message() << sensor.name << " model " << model << " q "
@@ -397,14 +412,15 @@ TEST(KalmanPlugin, SteadyStateEqualsTheRecursionTo1e12) {
                     relative_difference(now.position, old.position),
                     relative_difference(now.velocity, old.velocity),
                     relative_difference(now.acceleration, old.acceleration),
-                    relative_difference(now.position_variance, old.position_variance),
-                    relative_difference(now.velocity_variance, old.velocity_variance),
-                    relative_difference(now.acceleration_variance, old.acceleration_variance)};
+                    variance_difference(now.position_variance, old.position_variance, 200),
+                    variance_difference(now.velocity_variance, old.velocity_variance, 200),
+                    variance_difference(now.acceleration_variance, old.acceleration_variance,
+                                        200)};
                 std::cout << sensor.name << " model " << model << " q " << q
                           << ": relative differences (x, v, a, Px, Pv, Pa)";
-                for (double d : differences) {
-                    std::cout << " " << d;
-                    EXPECT_LE(d, bound);
+                for (int i = 0; i < 6; ++i) {
+                    std::cout << " " << differences[i];
+                    EXPECT_LE(differences[i], i < 3 ? bound : variance_bound) << i;
                 }
                 std::cout << "\n";
                 // Steady state took over: the reported variance is constant at the end.
