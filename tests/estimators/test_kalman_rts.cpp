@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 namespace estbench::test {
@@ -140,6 +141,55 @@ TEST(KalmanRtsSmoother, LastSampleIsTheFiltersEstimate) {
     const Trace filter = run_plugin("kalman", s, options);
     EXPECT_NEAR(v.back(), filter.velocity[0].back(), 1e-12);
     EXPECT_NEAR(a.back(), filter.acceleration[0].back(), 1e-10);
+}
+
+// On a noisy sine (the paper's noise, 50 Hz, and 1 kHz), the smoother's velocity and
+// acceleration RMSE are below the causal filter's of the same order and q (a smoother that
+// loses to its own filter is wrong).
+template <int N>
+void expect_smoother_beats_filter(const char* filter_id, double rate_hz, double q) {
+    SCOPED_TRACE(::testing::Message() << filter_id << " at " << rate_hz << " Hz, q = " << q);
+    const std::size_t n = static_cast<std::size_t>(10.0 * rate_hz);
+    Signal s = sample_signal(regular_times(n, 1.0 / rate_hz, 0.0),
+                             [](double t) { return 0.6 * std::sin(2.0 * t); });
+    UniformNoise noise(0.026, 12);
+    for (double& v : s.position_rad[0]) v += noise();
+    const double r = 0.026 * 0.026 / 3.0;
+    ProcessNoise<N> model;
+    model.q = q;
+    model.nominal_period_s = 1.0 / rate_hz;
+    Vector<N> diagonal = Vector<N>::Constant(100.0);
+    diagonal[0] = r;
+    if constexpr (N >= 2) diagonal[1] = 100.0;
+    if constexpr (N >= 3) diagonal[2] = 1e4;
+    if constexpr (N >= 4) diagonal[3] = 1e6;
+    std::vector<double> p(n), v(n), a(n);
+    rts_smooth<N>({n, 1, s.time_s.data(), s.position_rad[0].data()}, model, r,
+                  diagonal.asDiagonal(), {p.data(), v.data(), a.data(), nullptr, nullptr, nullptr});
+    RunOptions options = with_bound(0.026, {{"q", q}});
+    const Trace filter = run_plugin(filter_id, s, options);
+    double smoothed_v = 0, filtered_v = 0, smoothed_a = 0, filtered_a = 0;
+    for (std::size_t k = n / 10; k < n; ++k) {
+        const double t = s.time_s[k];
+        const double tv = 1.2 * std::cos(2.0 * t), ta = -2.4 * std::sin(2.0 * t);
+        smoothed_v += (v[k] - tv) * (v[k] - tv);
+        filtered_v += (filter.velocity[0][k] - tv) * (filter.velocity[0][k] - tv);
+        smoothed_a += (a[k] - ta) * (a[k] - ta);
+        filtered_a += (filter.acceleration[0][k] - ta) * (filter.acceleration[0][k] - ta);
+    }
+    std::cout << filter_id << " " << rate_hz << " Hz q " << q << ": velocity RMSE ratio "
+              << "smoother/filter " << std::sqrt(smoothed_v / filtered_v) << ", acceleration "
+              << std::sqrt(smoothed_a / filtered_a) << "\n";
+    EXPECT_LT(smoothed_v, filtered_v);
+    EXPECT_LT(smoothed_a, filtered_a);
+}
+
+TEST(KalmanRtsSmoother, BeatsTheCausalFilterOfTheSameModel) {
+    for (double rate_hz : {50.0, 1000.0}) {
+        expect_smoother_beats_filter<2>("kalman_cv", rate_hz, 1e-4);
+        expect_smoother_beats_filter<3>("kalman", rate_hz, 0.01);
+        expect_smoother_beats_filter<4>("kalman_cj", rate_hz, 1.0);
+    }
 }
 
 }  // namespace

@@ -50,7 +50,10 @@ grep -q "^lowpass_difference  1.0.0  ($scratch/drop/lowpass_difference.so)" <<<"
 grep -q -- "--set time_constant_s=0.01 \[s\]" <<<"$listing" || fail "parameter not listed"
 grep -q "^finite_difference .*($prefix/" <<<"$listing" ||
   fail "the installed estbench does not find its installed plugins"
-ESTBENCH_PLUGIN_PATH="$scratch/drop" "$estbench" plugins | grep -q "^lowpass_difference " ||
+# The listing is captured first: grep -q stops reading at its match, and with pipefail the
+# writer's SIGPIPE would fail the pipeline once the listing is longer than a pipe buffer.
+path_listing=$(ESTBENCH_PLUGIN_PATH="$scratch/drop" "$estbench" plugins)
+grep -q "^lowpass_difference " <<<"$path_listing" ||
   fail "ESTBENCH_PLUGIN_PATH does not find the dropped plugin"
 
 echo "== apply it to a ramp"
@@ -74,6 +77,7 @@ echo "== install the plugin where the installed estbench looks by default"
 "$cmake_command" --install "$scratch/build" --prefix "$scratch/unused" > /dev/null
 installed=$(find "$prefix" -name lowpass_difference.so)
 [ -n "$installed" ] || fail "install(TARGETS ... DESTINATION \${ESTBENCH_PLUGIN_INSTALL_DIR})"
-"$estbench" plugins | grep -q "^lowpass_difference  1.0.0  ($installed)" ||
+installed_listing=$("$estbench" plugins)
+grep -q "^lowpass_difference  1.0.0  ($installed)" <<<"$installed_listing" ||
   fail "the installed plugin is not found without --plugin-dir"
 echo "PASS"
