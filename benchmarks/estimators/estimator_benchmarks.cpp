@@ -7,6 +7,10 @@
 //                                  every velocity window and every acceleration window passes;
 //                                  counters ns_per_joint_sample and ns_per_window_step (2 n
 //                                  windows per joint-sample: n for velocity, n for acceleration)
+//   worst_case_curved/<bestfit>/cap<n>  the same on a slow noise-free sine: every window still
+//                                  passes, and the window's points lie on a convex curve, so
+//                                  the incremental best-fit's hulls hold every point (its
+//                                  longest searches); caps 16, 64 and 256
 //   quantized/<foaw>/1000Hz        encoder-like data (noise-free sine rounded to 2^-12 rad,
 //                                  d = half a step): band-edge ties reach the plain fallback
 //
@@ -62,15 +66,34 @@ PositionTable noisy_sine(double rate_hz) {
 }
 
 // A straight line per joint; replayed with increasing times it stays one line only within a
-// table, so the table is long (10 s) and the time-per-iteration covers mostly full windows.
+// table, so the table is long (400 s: 20,000 samples at 50 Hz, 1.3 % of them within a cap of
+// 256 after the wrap) and the time-per-iteration covers mostly full windows.
+constexpr double kWorstCaseTable_s = 400.0;
+
 PositionTable straight_lines(double rate_hz) {
     PositionTable table;
     table.period_s = 1.0 / rate_hz;
-    table.samples = static_cast<std::size_t>(std::lround(10.0 * rate_hz));
+    table.samples = static_cast<std::size_t>(std::lround(kWorstCaseTable_s * rate_hz));
     for (std::size_t k = 0; k < table.samples; ++k)
         for (std::size_t c = 0; c < kJoints; ++c)
             table.rows.push_back(0.1 * static_cast<double>(c) +
                                  0.3 * static_cast<double>(k) * table.period_s);
+    return table;
+}
+
+// One period of a slow sine per joint over the whole table (it wraps smoothly): curvature
+// <= 2.5e-4 rad/s^2, so over a 5.12 s window (cap 256 at 50 Hz) every sample stays within
+// 1e-3 rad of the least-squares line, far inside d.
+PositionTable slow_sines(double rate_hz) {
+    PositionTable table;
+    table.period_s = 1.0 / rate_hz;
+    table.samples = static_cast<std::size_t>(std::lround(kWorstCaseTable_s * rate_hz));
+    const double omega = 2.0 * std::numbers::pi / kWorstCaseTable_s;
+    for (std::size_t k = 0; k < table.samples; ++k)
+        for (std::size_t c = 0; c < kJoints; ++c)
+            table.rows.push_back((0.5 + 0.1 * static_cast<double>(c)) *
+                                 std::sin(omega * static_cast<double>(k) * table.period_s +
+                                          static_cast<double>(c)));
     return table;
 }
 
@@ -155,9 +178,20 @@ int main(int argc, char** argv) {
     }
 
     auto line = std::make_shared<const PositionTable>(straight_lines(50.0));
-    for (double cap : {16.0, 64.0}) {
+    auto curved = std::make_shared<const PositionTable>(slow_sines(50.0));
+    for (double cap : {16.0, 64.0, 256.0}) {
         const std::string suffix = "cap" + std::to_string(static_cast<int>(cap));
         const double steps = 2.0 * cap;
+        for (double test : {0.0, 1.0}) {
+            const std::string name = test == 0.0 ? "foaw_bestfit" : "foaw_bestfit_anchored";
+            register_case("worst_case_curved/" + name + "/" + suffix,
+                          {catalog.find("foaw_bestfit"), {{"window_max", cap}, {"band_test", test}},
+                           paper_sensor, curved, steps});
+            register_case("worst_case/" + name + "_plain/" + suffix,
+                          {catalog.find("foaw_bestfit"),
+                           {{"window_max", cap}, {"band_test", test}, {"algorithm", 1}},
+                           paper_sensor, line, steps});
+        }
         register_case("worst_case/foaw_endfit/" + suffix,
                       {catalog.find("foaw_endfit"), {{"window_max", cap}}, paper_sensor, line, steps});
         register_case("worst_case/foaw_endfit_plain/" + suffix,
@@ -178,6 +212,9 @@ int main(int argc, char** argv) {
     register_case("quantized/foaw_endfit/1000Hz", {catalog.find("foaw_endfit"), {}, encoder, quantized});
     register_case("quantized/foaw_endfit_plain/1000Hz",
                   {catalog.find("foaw_endfit"), {{"algorithm", 1}}, encoder, quantized});
+    register_case("quantized/foaw_bestfit/1000Hz", {catalog.find("foaw_bestfit"), {}, encoder, quantized});
+    register_case("quantized/foaw_bestfit_plain/1000Hz",
+                  {catalog.find("foaw_bestfit"), {{"algorithm", 1}}, encoder, quantized});
 
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

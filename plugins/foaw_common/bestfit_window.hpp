@@ -9,16 +9,44 @@
 //
 // The seed paper does not say which line the band test uses; both published conventions:
 //   least_squares_line (default; Kikuuwe's foaw.m, iCub's AWLinEstimator): the least-squares
-//       line itself, a + b_i tau, tested at every sample j = 0..i;
+//       line itself, a_i + b_i tau, tested at every sample j = 0..i;
 //   anchored_at_newest (Sinclair's cvelocity.c, phobos): the line through x_k with slope b_i,
 //       tested at j = 1..i-1, like end-fit.
 // Window i = 1 always passes. At the first window that fails, the previous window's slope is
-// returned. Cost: O(i) per window tested, O(n^2) per sample at the cap.
+// returned.
+//
+// Two algorithms with identical outputs (same window, same slope, for every input):
+//
+//   plain, O(n^2) per sample: every residual of every window, as defined above.
+//
+//   incremental, O(n log n) per sample (amortized O(1) plus two O(log n) queries per window):
+//       both band tests are "every residual r_j = xi_j + b_i dt_j - a_i lies in [-d, d]" (a_i
+//       the intercept at t_k; a_i = 0 for the anchored line), i.e.
+//           max_j (xi_j + b_i dt_j) - a_i <= d   and   min_j (xi_j + b_i dt_j) - a_i >= -d,
+//       a support query of the points (dt_j, xi_j) in the direction (b_i, 1). The points arrive
+//       in increasing dt (going back in time), so their upper and lower convex hulls grow by
+//       Andrew's monotone chain (support_chain.hpp) and the extremes are found on the hulls.
+//
+// Why the outputs are identical and not merely close. Every quantity the plain test compares
+// is computed from the same doubles the queries see, each with a handful of roundings: the
+// plain residual is within 5 u S of its exact value, the query's value within 2 u S per hull
+// vertex the rounded turn tests may have misjudged (at most n of them) -- u = 2^-53 and
+//   S = Y + |a_i| + |b_i| dt_i + d  (+ 2|x_k| + Y for the anchored line, whose residual
+//       fl(x_{k-j} - fl(x_k - fl(b dt_j))) rounds at the magnitude of the positions),
+//   Y = max_j |xi_j|.
+// The incremental test widens and narrows the band by m = 2^-40 (n + 4) S, several hundred
+// times that error sum: extremes inside the narrowed band certainly pass the plain test,
+// extremes outside the widened band certainly fail it, and a window in between (a residual
+// within about 1e-12 S of the band edge, which quantized data produce) is decided by running
+// the plain test of that window. As for end-fit (endfit_window.hpp), this needs IEEE double
+// arithmetic without contraction into fused multiply-adds (-ffp-contract=off).
 #pragma once
 
 #include "foaw_common/sample_history.hpp"
+#include "foaw_common/support_chain.hpp"
 #include "foaw_common/window_choice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -26,33 +54,116 @@ namespace estbench::foaw {
 
 enum class BandTest { least_squares_line = 0, anchored_at_newest = 1 };
 
-inline WindowChoice bestfit_choose(const SeriesWindow& w, BandTest test, double band) {
+// The running sums of window i and its least-squares line, as both algorithms compute them.
+class LeastSquaresSums {
+public:
+    // Adds sample i (tau = -dt_i, xi = x_{k-i} - x_k) and returns window i's slope.
+    double add(double tau, double xi, std::size_t i) {
+        sum_t_ += tau;
+        sum_tt_ += tau * tau;
+        sum_x_ += xi;
+        sum_tx_ += tau * xi;
+        n_ = static_cast<double>(i + 1);
+        slope_ = (n_ * sum_tx_ - sum_t_ * sum_x_) / (n_ * sum_tt_ - sum_t_ * sum_t_);
+        return slope_;
+    }
+    // The least-squares line at t_k.
+    double intercept() const { return (sum_x_ - slope_ * sum_t_) / n_; }
+
+private:
+    double sum_t_ = 0.0, sum_tt_ = 0.0, sum_x_ = 0.0, sum_tx_ = 0.0;
+    double n_ = 1.0, slope_ = 0.0;
+};
+
+// The plain band test of window i for the least-squares line with the given intercept.
+inline bool least_squares_line_passes(const SeriesWindow& w, double slope, double intercept,
+                                      std::size_t i, double band) {
     const double x_newest = w.value[0];
-    // Sums over j = 0..i; sample 0 contributes tau = xi = 0.
-    double sum_t = 0.0, sum_tt = 0.0, sum_x = 0.0, sum_tx = 0.0;
+    for (std::size_t j = 0; j <= i; ++j) {
+        const double residual = (w.value[j] - x_newest) - (intercept - slope * w.dt[j]);
+        if (!within_band(residual, band)) return false;
+    }
+    return true;
+}
+
+// The plain O(n^2) reference.
+inline WindowChoice bestfit_plain(const SeriesWindow& w, BandTest test, double band) {
+    const double x_newest = w.value[0];
+    LeastSquaresSums sums;  // sample 0 contributes tau = xi = 0
     WindowChoice choice;
     for (std::size_t i = 1; i <= w.intervals; ++i) {
-        const double tau = -w.dt[i];
-        const double xi = w.value[i] - x_newest;
-        sum_t += tau;
-        sum_tt += tau * tau;
-        sum_x += xi;
-        sum_tx += tau * xi;
-        const double n = static_cast<double>(i + 1);
-        const double slope = (n * sum_tx - sum_t * sum_x) / (n * sum_tt - sum_t * sum_t);
-        bool passes = true;
+        const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
         if (i >= 2) {
-            if (test == BandTest::anchored_at_newest) {
-                passes = anchored_line_passes(w.value, w.dt, slope, i, band);
-            } else {
-                const double intercept = (sum_x - slope * sum_t) / n;  // the line at t_k
-                for (std::size_t j = 0; j <= i && passes; ++j) {
-                    const double residual = (w.value[j] - x_newest) - (intercept - slope * w.dt[j]);
-                    passes = within_band(residual, band);
-                }
-            }
+            const bool passes = test == BandTest::anchored_at_newest
+                                    ? anchored_line_passes(w.value, w.dt, slope, i, band)
+                                    : least_squares_line_passes(w, slope, sums.intercept(), i, band);
+            if (!passes) break;
         }
-        if (!passes) break;
+        choice.slope = slope;
+        choice.intervals = static_cast<std::uint32_t>(i);
+    }
+    return choice;
+}
+
+// The hulls the incremental algorithm builds at each sample; kept between calls to reuse
+// their memory.
+struct BestFitScratch {
+    SupportChain upper;  // points (dt_j, xi_j)
+    SupportChain lower;  // points (dt_j, -xi_j)
+};
+
+// The O(n log n) algorithm: same window, same slope as bestfit_plain for every input.
+inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,
+                                        BestFitScratch& scratch) {
+    // 2^-40 = 8192 u: the relative margin per window sample. The floor covers subnormals.
+    constexpr double kMarginScale = 0x1p-40;
+    constexpr double kMarginFloor = 1e-300;
+    const bool anchored = test == BandTest::anchored_at_newest;
+    const double x_newest = w.value[0];
+    scratch.upper.clear();
+    scratch.lower.clear();
+    scratch.upper.reserve(w.intervals + 1);
+    scratch.lower.reserve(w.intervals + 1);
+    if (!anchored) {  // sample 0 is tested too: residual -a_i
+        scratch.upper.add(0.0, 0.0);
+        scratch.lower.add(0.0, -0.0);
+    }
+    const double position_scale = anchored ? 2.0 * std::fabs(x_newest) : 0.0;
+    double spread = 0.0;  // Y = max |xi_j| over the points in the hulls
+    LeastSquaresSums sums;
+    WindowChoice choice;
+    for (std::size_t i = 1; i <= w.intervals; ++i) {
+        const double xi = w.value[i] - x_newest;
+        const double slope = sums.add(-w.dt[i], xi, i);
+        // The hulls hold the samples the test of window i covers: j = 0..i, or j = 1..i-1.
+        const std::size_t newest_tested = anchored ? i - 1 : i;
+        if (newest_tested >= 1) {
+            const double x = w.dt[newest_tested];
+            const double y = anchored ? w.value[newest_tested] - x_newest : xi;
+            scratch.upper.add(x, y);
+            scratch.lower.add(x, -y);
+            spread = std::max(spread, std::fabs(y));
+        }
+        if (i >= 2) {
+            const double intercept = anchored ? 0.0 : sums.intercept();
+            const double highest = scratch.upper.max_value(slope) - intercept;
+            const double lowest = -scratch.lower.max_value(-slope) - intercept;
+            const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
+                                 std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
+            const double margin =
+                kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
+            bool passes;
+            if (highest <= band - margin && lowest >= -band + margin) {
+                passes = true;
+            } else if (highest > band + margin || lowest < -band - margin) {
+                passes = false;
+            } else {  // a near-tie, or not finite: the plain test decides
+                ++choice.exact_checks;
+                passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
+                                  : least_squares_line_passes(w, slope, intercept, i, band);
+            }
+            if (!passes) break;
+        }
         choice.slope = slope;
         choice.intervals = static_cast<std::uint32_t>(i);
     }

@@ -11,7 +11,11 @@
 //   position      the measurement y_k
 //
 // Both passes use the last window_max + 1 received samples at their actual times. A gap
-// (missed_samples > 0) is not special: the window then spans more time. Until two samples
+// (missed_samples > 0) is not special: the window then spans more time. With window_max_s > 0
+// the cap is in seconds instead: window i is allowed while t_k - t_{k-i} <= window_max_s
+// (window 1, the finite difference, always), and window_max is not used; the history then
+// holds ceil(2 window_max_s / T) + 1 samples (T: the nominal period), so samples arriving at
+// more than twice the nominal rate throughout a window shorten it to that many. Until two samples
 // exist the velocity is 0, until three the acceleration is 0: the declared warm-up is 2.
 #pragma once
 
@@ -20,6 +24,7 @@
 
 #include <estbench/estimator.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +37,7 @@ namespace estbench::foaw {
 
 inline constexpr std::uint32_t kWarmupSamples = 2;
 inline constexpr double kDefaultWindowMax = 16;
+inline constexpr double kMaxWindowSamples = 1 << 20;  // history bound for window_max_s
 
 // Parameters every FOAW plugin declares, in this order, before its own.
 inline std::vector<Parameter> common_parameters() {
@@ -45,6 +51,9 @@ inline std::vector<Parameter> common_parameters() {
         {"acceleration_band", "rad/s", 0.0, 0.0, 1e6,
          "band of the acceleration FOAW on the velocity estimates; 0 = 2d/T, the bound on every "
          "velocity's error (T: nominal period)"},
+        {"window_max_s", "s", 0.0, 0.0, 10.0,
+         "window cap in seconds (t_k - t_{k-n} <= window_max_s, window 1 always allowed); 0 = "
+         "the cap is window_max samples. When > 0, window_max is not used"},
     };
 }
 
@@ -91,7 +100,10 @@ public:
           velocity_band_(setup.parameter("acceleration_band") > 0.0
                              ? setup.parameter("acceleration_band")
                              : 2.0 * band_ / setup.nominal_period_s()),
-          window_max_(static_cast<std::size_t>(whole_parameter(setup, id, "window_max"))),
+          window_max_s_(setup.parameter("window_max_s")),
+          window_max_(window_max_s_ > 0.0
+                          ? intervals_for_seconds(window_max_s_, setup.nominal_period_s(), id)
+                          : static_cast<std::size_t>(whole_parameter(setup, id, "window_max"))),
           capacity_(window_max_ + 1), times_(capacity_), steps_(window_max_) {
         for (std::size_t j = 0; j < setup.joint_count(); ++j) {
             positions_.emplace_back(capacity_);
@@ -107,6 +119,7 @@ public:
         const std::size_t intervals = stored_ - 1;
         steps_.update(times_.newest_first(), intervals);
         if (intervals >= 1 && velocities_stored_ < capacity_) ++velocities_stored_;
+        const std::size_t allowed = window_max_s_ > 0.0 ? intervals_within_cap(intervals) : intervals;
 
         for (std::size_t c = 0; c < positions_.size(); ++c) {
             const double y = sample.position_rad[c];
@@ -116,12 +129,13 @@ public:
             double acceleration = 0.0;
             if (intervals >= 1) {
                 const SeriesWindow position_window{positions_[c].newest_first(), steps_.dt(),
-                                                   steps_.inv_dt(), intervals};
+                                                   steps_.inv_dt(), std::min(intervals, allowed)};
                 velocity = method_.choose(position_window, band_).slope;
                 velocities_[c].push(velocity);
                 if (velocities_stored_ >= 2) {
                     const SeriesWindow velocity_window{velocities_[c].newest_first(), steps_.dt(),
-                                                       steps_.inv_dt(), velocities_stored_ - 1};
+                                                       steps_.inv_dt(),
+                                                       std::min(velocities_stored_ - 1, allowed)};
                     acceleration = method_.choose(velocity_window, velocity_band_).slope;
                 }
             }
@@ -131,6 +145,27 @@ public:
     }
 
 private:
+    // The history a cap of window_max_s seconds needs at twice the nominal rate.
+    static std::size_t intervals_for_seconds(double window_max_s, double period_s,
+                                             const std::string& id) {
+        const double intervals = std::ceil(2.0 * window_max_s / period_s);
+        if (!(period_s > 0.0) || !(intervals <= kMaxWindowSamples))
+            throw std::invalid_argument(
+                id + ": window_max_s = " + format_number(window_max_s) + " s at a nominal period of " +
+                format_number(period_s) + " s needs a history of " + format_number(intervals) +
+                " samples; at most " + format_number(kMaxWindowSamples) + " are allowed");
+        return std::max<std::size_t>(1, static_cast<std::size_t>(intervals));
+    }
+
+    // The longest window (>= 1) of the `intervals` available within window_max_s: dt grows
+    // with j, so a binary search.
+    std::size_t intervals_within_cap(std::size_t intervals) const {
+        if (intervals <= 1) return intervals;
+        const double* dt = steps_.dt();
+        const double* beyond = std::upper_bound(dt + 2, dt + intervals + 1, window_max_s_);
+        return static_cast<std::size_t>(beyond - dt) - 1;
+    }
+
     void check(const Sample& sample) const {
         if (stored_ > 0 && !(sample.time_s > previous_time_s_))
             throw std::invalid_argument(id_ + ": timestamps must strictly increase: t = " +
@@ -149,6 +184,7 @@ private:
     Method method_;
     double band_;                     // rad
     double velocity_band_;            // rad/s
+    double window_max_s_;             // s; 0: the cap is window_max_ samples
     std::size_t window_max_;          // intervals
     std::size_t capacity_;            // samples kept: window_max + 1
     MirroredRing times_;              // s

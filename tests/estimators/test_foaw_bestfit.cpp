@@ -24,7 +24,9 @@ TEST(FoawBestFitPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
         {"band", "rad", 0.0, 0.0, 100.0},
         {"window_max", "samples", 16.0, 1.0, 4096.0},
         {"acceleration_band", "rad/s", 0.0, 0.0, 1e6},
+        {"window_max_s", "s", 0.0, 0.0, 10.0},
         {"band_test", "", 0.0, 0.0, 1.0},
+        {"algorithm", "", 0.0, 0.0, 1.0},
     });
 }
 
@@ -137,6 +139,55 @@ TEST(FoawBestFitPlugin, RejectsMissingBandAndFractionalBandTest) {
     } catch (const PluginError& e) {
         EXPECT_NE(std::string(e.what()).find("band_test must be a whole number"), std::string::npos)
             << e.what();
+    }
+}
+
+// The incremental hull algorithm against the plain O(n^2) one through the plugin: velocities
+// and accelerations (the acceleration FOAW runs on the velocities, with its own band) equal bit
+// for bit, both band tests, regular and jittered times with gaps, caps 16, 64 and 256, and an
+// encoder-like quantized signal (band = half a step: ties on the band edge).
+TEST(FoawBestFitPlugin, IncrementalAndPlainAlgorithmsGiveIdenticalOutputs) {
+    auto make = [](const std::vector<double>& times, double step_rad) {
+        Signal s;
+        s.time_s = times;
+        for (std::size_t c = 0; c < 6; ++c) {
+            UniformNoise noise(step_rad > 0.0 ? 0.0 : 0.026, 1000 + c);
+            std::vector<double> y;
+            const double joint = static_cast<double>(c);
+            for (double t : times) {
+                const double x = (0.5 + 0.2 * joint) * std::sin((1.0 + joint) * t) + noise();
+                y.push_back(step_rad > 0.0 ? step_rad * std::round(x / step_rad) : x);
+            }
+            s.position_rad.push_back(y);
+        }
+        std::vector<std::size_t> dropped;
+        for (std::size_t k = 500; k < times.size(); k += 733) dropped.push_back(k);
+        return drop_samples(s, dropped);
+    };
+    struct Case { std::size_t samples; double cap; };
+    for (const Case& c : {Case{8000, 16.0}, Case{8000, 64.0}, Case{2500, 256.0}}) {
+        const std::vector<std::vector<double>> time_sets = {
+            regular_times(c.samples, 0.02, 0.3), jittered_times(c.samples, 0.3, 21, 0.001, 0.0)};
+        for (const std::vector<double>& times : time_sets) {
+            for (double step_rad : {0.0, 0x1p-12}) {
+                const Signal s = make(times, step_rad);
+                RunOptions options = with_bound(step_rad > 0.0 ? 0.0 : 0.026);
+                if (step_rad > 0.0) options.sensor.quantization_step_rad = step_rad;
+                for (double test : {0.0, 1.0}) {
+                    options.settings = {{"window_max", c.cap}, {"band_test", test}};
+                    const Trace fast = run_plugin(kId, s, options);
+                    options.settings["algorithm"] = 1;
+                    const Trace plain = run_plugin(kId, s, options);
+                    for (std::size_t j = 0; j < 6; ++j) {
+                        EXPECT_EQ(fast.velocity[j], plain.velocity[j])
+                            << "joint " << j << ", cap " << c.cap << ", band_test " << test
+                            << ", step " << step_rad;
+                        EXPECT_EQ(fast.acceleration[j], plain.acceleration[j])
+                            << "joint " << j << ", cap " << c.cap << ", band_test " << test;
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -21,6 +21,7 @@ TEST(FoawEndFitPlugin, DeclaresParametersWithUnitsDefaultsAndRanges) {
         {"band", "rad", 0.0, 0.0, 100.0},
         {"window_max", "samples", 16.0, 1.0, 4096.0},
         {"acceleration_band", "rad/s", 0.0, 0.0, 1e6},
+        {"window_max_s", "s", 0.0, 0.0, 10.0},
         {"algorithm", "", 0.0, 0.0, 1.0},
     });
 }
@@ -186,6 +187,81 @@ TEST(FoawEndFitPlugin, IncrementalAndPlainAlgorithmsGiveIdenticalOutputs) {
                 EXPECT_EQ(fast.velocity[c], plain.velocity[c]) << "joint " << c << ", cap " << cap;
                 EXPECT_EQ(fast.acceleration[c], plain.acceleration[c]) << "joint " << c;
             }
+        }
+    }
+}
+
+// window_max_s (shared by both FOAW plugins): with a band so wide that every window passes, the
+// window is the longest whose span t_k - t_{k-i} is within the cap (at least 1 interval). On the
+// parabola, end-fit's slope is the secant over that span and best-fit's the least-squares
+// slope, computed here directly from the window's samples (mean-centred sums).
+std::size_t longest_window_within(const std::vector<double>& t, std::size_t k, double cap_s) {
+    std::size_t i = 1;
+    while (i + 1 <= k && t[k] - t[k - i - 1] <= cap_s) ++i;
+    return i;
+}
+
+double least_squares_slope(const Signal& s, std::size_t k, std::size_t i) {
+    double mean_t = 0.0, mean_y = 0.0;
+    for (std::size_t j = k - i; j <= k; ++j) {
+        mean_t += s.time_s[j];
+        mean_y += s.position_rad[0][j];
+    }
+    mean_t /= static_cast<double>(i + 1);
+    mean_y /= static_cast<double>(i + 1);
+    double stt = 0.0, sty = 0.0;
+    for (std::size_t j = k - i; j <= k; ++j) {
+        stt += (s.time_s[j] - mean_t) * (s.time_s[j] - mean_t);
+        sty += (s.time_s[j] - mean_t) * (s.position_rad[0][j] - mean_y);
+    }
+    return sty / stt;
+}
+
+TEST(FoawWindowCapInSeconds, WindowSpansTheCapAtEveryRateAcrossJitterAndGaps) {
+    const double cap_s = 0.00855;  // 8 periods at 1 kHz, 85 at 10 kHz
+    for (double rate_hz : {1000.0, 10000.0}) {
+        const double period_s = 1.0 / rate_hz;
+        const std::size_t n = static_cast<std::size_t>(0.1 * rate_hz);
+        const Signal regular = sample_signal(regular_times(n, period_s, 0.3), parabola);
+        std::vector<std::size_t> dropped;
+        for (std::size_t k = 30; k < n; k += 41) dropped.push_back(k);
+        const Signal irregular =
+            drop_samples(sample_signal(jittered_times(n, 0.4, 5, period_s, 0.3), parabola), dropped);
+        for (const Signal* s : {&regular, &irregular}) {
+            RunOptions options = with_bound(0.026, {{"band", 1.0}, {"window_max_s", cap_s}});
+            options.nominal_period_s = period_s;
+            const Trace endfit = run_plugin(kId, *s, options);
+            const Trace bestfit = run_plugin("foaw_bestfit", *s, options);
+            std::size_t longest = 0;
+            for (std::size_t k = 1; k < s->samples(); ++k) {
+                const std::size_t i = longest_window_within(s->time_s, k, cap_s);
+                longest = std::max(longest, i);
+                const double secant = (s->position_rad[0][k] - s->position_rad[0][k - i]) /
+                                      (s->time_s[k] - s->time_s[k - i]);
+                EXPECT_NEAR(endfit.velocity[0][k], secant, 1e-9) << rate_hz << " Hz, k = " << k;
+                EXPECT_NEAR(bestfit.velocity[0][k], least_squares_slope(*s, k, i), 1e-8)
+                    << rate_hz << " Hz, k = " << k;
+            }
+            if (s == &regular) {
+                EXPECT_EQ(longest, rate_hz == 1000.0 ? 8u : 85u);
+                // Mid-window slope of the parabola: the window is the cap's whole periods.
+                const std::size_t k = s->samples() - 1;
+                const double span_s = static_cast<double>(longest) * period_s;
+                EXPECT_NEAR(endfit.velocity[0][k], 0.9 - 0.7 * (s->time_s[k] - 0.5 * span_s), 1e-9);
+            }
+        }
+    }
+}
+
+TEST(FoawWindowCapInSeconds, RejectsACapThatNeedsTooLongAHistory) {
+    const Signal s = sample_signal(regular_times(3, 1e-6, 0.0), ramp);
+    for (const char* id : {kId, "foaw_bestfit"}) {
+        try {
+            RunOptions options = with_bound(0.026, {{"window_max_s", 5.0}});
+            run_plugin(id, s, options);
+            ADD_FAILURE() << "expected an error";
+        } catch (const PluginError& e) {
+            EXPECT_NE(std::string(e.what()).find("window_max_s = 5 s"), std::string::npos) << e.what();
         }
     }
 }

@@ -1,5 +1,6 @@
 // FOAW window logic on its own (plugins/foaw_common): which window each method chooses on
-// hand-made sequences, the band edge, and the incremental end-fit against the plain one.
+// hand-made sequences, the band edge, and the incremental end-fit and best-fit against the
+// plain ones, bit for bit.
 #include "foaw_common/bestfit_window.hpp"
 #include "foaw_common/endfit_window.hpp"
 #include "foaw_common/sample_history.hpp"
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -64,8 +66,8 @@ TEST(FoawWindow, StepBreaksEveryMethodsWindowAtTheStep) {
         const double slope = k == 10 ? 1.0 / kPeriod_s : 0.0;
         const WindowChoice choices[] = {
             endfit_plain(w.view(cap), band), endfit_incremental(w.view(cap), band),
-            bestfit_choose(w.view(cap), BandTest::least_squares_line, band),
-            bestfit_choose(w.view(cap), BandTest::anchored_at_newest, band)};
+            bestfit_plain(w.view(cap), BandTest::least_squares_line, band),
+            bestfit_plain(w.view(cap), BandTest::anchored_at_newest, band)};
         for (const WindowChoice& c : choices) {
             EXPECT_EQ(c.intervals, expected) << "k = " << k;
             EXPECT_NEAR(c.slope, slope, 1e-9) << "k = " << k;
@@ -112,10 +114,10 @@ TEST(FoawWindow, BestFitBandTestsDifferOnAnOutlierAtTheNewestSample) {
     newest_first[0] = delta;
     const Window w(newest_first);
     const double band = 0.026;
-    const WindowChoice ls = bestfit_choose(w.view(16), BandTest::least_squares_line, band);
+    const WindowChoice ls = bestfit_plain(w.view(16), BandTest::least_squares_line, band);
     EXPECT_EQ(ls.intervals, 5u);
     EXPECT_NEAR(ls.slope, delta / (7 * kPeriod_s), 1e-12);
-    const WindowChoice anchored = bestfit_choose(w.view(16), BandTest::anchored_at_newest, band);
+    const WindowChoice anchored = bestfit_plain(w.view(16), BandTest::anchored_at_newest, band);
     EXPECT_EQ(anchored.intervals, 2u);
     EXPECT_NEAR(anchored.slope, delta / (2 * kPeriod_s), 1e-12);
     for (const WindowChoice& c : {endfit_plain(w.view(16), band), endfit_incremental(w.view(16), band)}) {
@@ -147,7 +149,7 @@ TEST(FoawWindow, BestFitSlopeIsEquation17ForEqualSteps) {
     std::vector<double> newest_first(17);
     for (double& y : newest_first) y = static_cast<double>(rng() >> 11) * 0x1p-53;
     const Window w(newest_first);
-    const WindowChoice c = bestfit_choose(w.view(16), BandTest::least_squares_line, 10.0);
+    const WindowChoice c = bestfit_plain(w.view(16), BandTest::least_squares_line, 10.0);
     ASSERT_EQ(c.intervals, 16u);
     const double n = 16;
     double sum = 0.0, weighted = 0.0;
@@ -216,6 +218,112 @@ TEST(FoawWindow, IncrementalEqualsPlainOnNoisyIrregularData) {
     for (std::size_t cap : {16u, 64u}) {
         const std::uint64_t checks = expect_identical(times, values, cap, 0.026);
         std::cout << "noisy, cap " << cap << ": " << checks << " windows decided by the plain test\n";
+    }
+}
+
+// Runs the plain and the incremental best-fit at every sample of a sequence (oldest-first), for
+// both band tests, and returns the windows the incremental one handed to the plain test.
+std::uint64_t expect_bestfit_identical(const std::vector<double>& times,
+                                       const std::vector<double>& values, std::size_t cap,
+                                       double d) {
+    std::uint64_t exact_checks = 0;
+    BestFitScratch scratch;
+    std::vector<double> newest_first, dt;
+    for (std::size_t k = 1; k < values.size(); ++k) {
+        const std::size_t n = std::min(k, cap);
+        newest_first.assign(n + 1, 0.0);
+        dt.assign(n + 1, 0.0);
+        for (std::size_t j = 0; j <= n; ++j) {
+            newest_first[j] = values[k - j];
+            dt[j] = times[k] - times[k - j];
+        }
+        const Window w(newest_first, dt);
+        for (BandTest test : {BandTest::least_squares_line, BandTest::anchored_at_newest}) {
+            const WindowChoice plain = bestfit_plain(w.view(cap), test, d);
+            const WindowChoice fast = bestfit_incremental(w.view(cap), test, d, scratch);
+            EXPECT_EQ(plain.intervals, fast.intervals) << "k = " << k << ", test " << int(test);
+            // Bit for bit (EXPECT_EQ on doubles is ==; the slope is never NaN here).
+            EXPECT_EQ(plain.slope, fast.slope) << "k = " << k << ", test " << int(test);
+            if (plain.intervals != fast.intervals) return exact_checks;
+            exact_checks += fast.exact_checks;
+        }
+    }
+    return exact_checks;
+}
+
+// Every window of every method: the hulls' answer agrees with the plain test.
+TEST(FoawWindow, BestFitIncrementalEqualsPlainOnNoisyJitteredGappedData) {
+    std::mt19937_64 rng(11);
+    auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
+    const std::size_t n = 6000;
+    std::vector<double> times(n), values(n);
+    double t = 1.7;
+    for (std::size_t k = 0; k < n; ++k) {
+        t += 0.001 * (0.6 + 0.8 * uniform()) + (k % 613 == 0 ? 0.05 : 0.0);  // jitter and gaps
+        times[k] = t;
+        values[k] = 2.5 * std::sin(3.1 * t) + 0.4 * std::sin(17.0 * t) + 0.026 * (2 * uniform() - 1);
+    }
+    for (std::size_t cap : {16u, 64u, 256u}) {
+        const std::uint64_t checks = expect_bestfit_identical(times, values, cap, 0.026);
+        std::cout << "best-fit, noisy, cap " << cap << ": " << checks
+                  << " windows decided by the plain test\n";
+    }
+}
+
+// Smooth noise-free data: the window points lie on a convex curve, so every point is a hull
+// vertex and the queries search long chains; a tiny band makes the windows end anywhere.
+TEST(FoawWindow, BestFitIncrementalEqualsPlainOnSmoothCurves) {
+    const std::size_t n = 3000;
+    std::vector<double> times(n), values(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        times[k] = 0.25 + static_cast<double>(k) * 0.001;
+        values[k] = -1.2 + 0.8 * times[k] * times[k] + 0.05 * std::cos(9.0 * times[k]);
+    }
+    for (double d : {1e-9, 1e-7, 1e-5})
+        for (std::size_t cap : {16u, 256u}) expect_bestfit_identical(times, values, cap, d);
+}
+
+// Encoder-like data on dyadic grids: residuals land exactly on the band edge, which only the
+// plain fallback can decide.
+TEST(FoawWindow, BestFitIncrementalEqualsPlainOnQuantizedData) {
+    std::mt19937_64 rng(42);
+    const std::size_t n = 8000;
+    std::vector<double> times(n), values(n);
+    long level = 1000;
+    for (std::size_t k = 0; k < n; ++k) {
+        times[k] = static_cast<double>(k) * 0x1p-7;
+        level += static_cast<long>(rng() % 3) - 1;
+        values[k] = static_cast<double>(level) * 0x1p-12;
+    }
+    std::uint64_t checks = 0;
+    for (std::size_t cap : {16u, 64u, 256u})
+        checks += expect_bestfit_identical(times, values, cap, 0x1p-13);
+    EXPECT_GT(checks, 0u) << "the edge cases were never exercised";
+    std::cout << "best-fit, quantized: " << checks << " windows decided by the plain test\n";
+    // Quantized steady motion (a ramp rounded to the grid): long windows, many ties.
+    for (std::size_t k = 0; k < n; ++k)
+        values[k] = std::round(0.37 * static_cast<double>(k)) * 0x1p-12;
+    for (std::size_t cap : {16u, 256u}) expect_bestfit_identical(times, values, cap, 0x1p-13);
+}
+
+// A residual exactly on the band edge passes, one ulp beyond fails, and the incremental
+// algorithm hands both to the plain test. Three samples 1, x, 0.5 at dt = 0, 0.25, 0.5: the
+// middle one sits at the mean time, so the least-squares slope is 1 whatever x is, and the line
+// through the newest sample misses it by exactly x - 0.75 (dyadic numbers, no rounding).
+TEST(FoawWindow, BestFitBandEdgeIsDecidedByThePlainTest) {
+    const double d = 0.125;
+    const std::vector<double> dt = {0.0, 0.25, 0.5};
+    const double on_edge = 0.75 + d;
+    BestFitScratch scratch;
+    for (double middle : {on_edge, std::nextafter(on_edge, 2.0)}) {
+        const Window w({1.0, middle, 0.5}, dt);
+        const WindowChoice plain = bestfit_plain(w.view(2), BandTest::anchored_at_newest, d);
+        EXPECT_EQ(plain.intervals, middle <= on_edge ? 2u : 1u);
+        const WindowChoice fast =
+            bestfit_incremental(w.view(2), BandTest::anchored_at_newest, d, scratch);
+        EXPECT_EQ(fast.intervals, plain.intervals);
+        EXPECT_EQ(fast.slope, plain.slope);
+        EXPECT_EQ(fast.exact_checks, 1u);
     }
 }
 
