@@ -19,7 +19,8 @@
 //
 //   plain, O(n^2) per sample: every residual of every window, as defined above.
 //
-//   incremental, O(n log n) per sample (amortized O(1) plus two O(log n) queries per window):
+//   incremental, O(n log n) per sample (amortized O(1) plus two O(log n) queries per window;
+//       windows up to kPlainWindows = 16 are tested plainly, which is cheaper that short):
 //       both band tests are "every residual r_j = xi_j + b_i dt_j - a_i lies in [-d, d]" (a_i
 //       the intercept at t_k; a_i = 0 for the anchored line), i.e.
 //           max_j (xi_j + b_i dt_j) - a_i <= d   and   min_j (xi_j + b_i dt_j) - a_i >= -d,
@@ -112,55 +113,65 @@ struct BestFitScratch {
     SupportChain lower;  // points (dt_j, -xi_j)
 };
 
-// The O(n log n) algorithm: same window, same slope as bestfit_plain for every input.
+// The O(n log n) algorithm: same window, same slope as bestfit_plain for every input. Windows
+// up to kPlainWindows are tested plainly (O(i) each is then cheaper than building hulls: on
+// noisy data most windows end there); from the next one on, the hulls are built from every
+// sample the test covers and grow by one point per window. (Tests pass plain_windows = 1 to
+// run the hulls on every window.)
+inline constexpr std::size_t kPlainWindows = 16;
+
 inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,
-                                        BestFitScratch& scratch) {
+                                        BestFitScratch& scratch,
+                                        std::size_t plain_windows = kPlainWindows) {
     // 2^-40 = 8192 u: the relative margin per window sample. The floor covers subnormals.
     constexpr double kMarginScale = 0x1p-40;
     constexpr double kMarginFloor = 1e-300;
     const bool anchored = test == BandTest::anchored_at_newest;
     const double x_newest = w.value[0];
-    scratch.upper.clear();
-    scratch.lower.clear();
-    scratch.upper.reserve(w.intervals + 1);
-    scratch.lower.reserve(w.intervals + 1);
-    if (!anchored) {  // sample 0 is tested too: residual -a_i
-        scratch.upper.add(0.0, 0.0);
-        scratch.lower.add(0.0, -0.0);
-    }
     const double position_scale = anchored ? 2.0 * std::fabs(x_newest) : 0.0;
+    std::size_t next_point = anchored ? 1 : 0;  // the next sample j to add to the hulls
     double spread = 0.0;  // Y = max |xi_j| over the points in the hulls
     LeastSquaresSums sums;
     WindowChoice choice;
     for (std::size_t i = 1; i <= w.intervals; ++i) {
-        const double xi = w.value[i] - x_newest;
-        const double slope = sums.add(-w.dt[i], xi, i);
-        // The hulls hold the samples the test of window i covers: j = 0..i, or j = 1..i-1.
-        const std::size_t newest_tested = anchored ? i - 1 : i;
-        if (newest_tested >= 1) {
-            const double x = w.dt[newest_tested];
-            const double y = anchored ? w.value[newest_tested] - x_newest : xi;
-            scratch.upper.add(x, y);
-            scratch.lower.add(x, -y);
-            spread = std::max(spread, std::fabs(y));
-        }
+        const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
         if (i >= 2) {
             const double intercept = anchored ? 0.0 : sums.intercept();
-            const double highest = scratch.upper.max_value(slope) - intercept;
-            const double lowest = -scratch.lower.max_value(-slope) - intercept;
-            const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
-                                 std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
-            const double margin =
-                kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
             bool passes;
-            if (highest <= band - margin && lowest >= -band + margin) {
-                passes = true;
-            } else if (highest > band + margin || lowest < -band - margin) {
-                passes = false;
-            } else {  // a near-tie, or not finite: the plain test decides
-                ++choice.exact_checks;
+            if (i <= plain_windows) {
                 passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
                                   : least_squares_line_passes(w, slope, intercept, i, band);
+            } else {
+                if (i == std::max<std::size_t>(plain_windows, 1) + 1) {
+                    scratch.upper.clear();
+                    scratch.lower.clear();
+                    scratch.upper.reserve(w.intervals + 1);
+                    scratch.lower.reserve(w.intervals + 1);
+                }
+                // The hulls hold the samples the test of window i covers: j = 0..i, or 1..i-1.
+                const std::size_t newest_tested = anchored ? i - 1 : i;
+                for (; next_point <= newest_tested; ++next_point) {
+                    const double x = w.dt[next_point];
+                    const double y = w.value[next_point] - x_newest;
+                    scratch.upper.add(x, y);
+                    scratch.lower.add(x, -y);
+                    spread = std::max(spread, std::fabs(y));
+                }
+                const double highest = scratch.upper.max_value(slope) - intercept;
+                const double lowest = -scratch.lower.max_value(-slope) - intercept;
+                const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
+                                     std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
+                const double margin =
+                    kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
+                if (highest <= band - margin && lowest >= -band + margin) {
+                    passes = true;
+                } else if (highest > band + margin || lowest < -band - margin) {
+                    passes = false;
+                } else {  // a near-tie, or not finite: the plain test decides
+                    ++choice.exact_checks;
+                    passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
+                                      : least_squares_line_passes(w, slope, intercept, i, band);
+                }
             }
             if (!passes) break;
         }

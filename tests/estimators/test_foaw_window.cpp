@@ -240,12 +240,17 @@ std::uint64_t expect_bestfit_identical(const std::vector<double>& times,
         const Window w(newest_first, dt);
         for (BandTest test : {BandTest::least_squares_line, BandTest::anchored_at_newest}) {
             const WindowChoice plain = bestfit_plain(w.view(cap), test, d);
-            const WindowChoice fast = bestfit_incremental(w.view(cap), test, d, scratch);
-            EXPECT_EQ(plain.intervals, fast.intervals) << "k = " << k << ", test " << int(test);
-            // Bit for bit (EXPECT_EQ on doubles is ==; the slope is never NaN here).
-            EXPECT_EQ(plain.slope, fast.slope) << "k = " << k << ", test " << int(test);
-            if (plain.intervals != fast.intervals) return exact_checks;
-            exact_checks += fast.exact_checks;
+            // Hulls from window 2 on, and as the plugin runs it (plain up to window 16).
+            for (std::size_t plain_windows : {std::size_t{1}, kPlainWindows}) {
+                const WindowChoice fast =
+                    bestfit_incremental(w.view(cap), test, d, scratch, plain_windows);
+                EXPECT_EQ(plain.intervals, fast.intervals)
+                    << "k = " << k << ", test " << int(test) << ", plain up to " << plain_windows;
+                // Bit for bit (EXPECT_EQ on doubles is ==; the slope is never NaN here).
+                EXPECT_EQ(plain.slope, fast.slope) << "k = " << k << ", test " << int(test);
+                if (plain.intervals != fast.intervals) return exact_checks;
+                exact_checks += fast.exact_checks;
+            }
         }
     }
     return exact_checks;
@@ -320,7 +325,7 @@ TEST(FoawWindow, BestFitBandEdgeIsDecidedByThePlainTest) {
         const WindowChoice plain = bestfit_plain(w.view(2), BandTest::anchored_at_newest, d);
         EXPECT_EQ(plain.intervals, middle <= on_edge ? 2u : 1u);
         const WindowChoice fast =
-            bestfit_incremental(w.view(2), BandTest::anchored_at_newest, d, scratch);
+            bestfit_incremental(w.view(2), BandTest::anchored_at_newest, d, scratch, 1);
         EXPECT_EQ(fast.intervals, plain.intervals);
         EXPECT_EQ(fast.slope, plain.slope);
         EXPECT_EQ(fast.exact_checks, 1u);
