@@ -44,7 +44,7 @@ if [[ $summary -eq 1 ]]; then
   mkdir -p "$out_dir"
   echo "host: $(uname -n), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg)"
   "$build/bin/benchmarks/estimator_benchmarks" \
-    --benchmark_filter='^(update/kalman/|worst_case(_curved)?/foaw_bestfit)' \
+    --benchmark_filter='^(update/kalman/|worst_case(_curved)?/foaw_bestfit(_anchored)?/cap)' \
     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
     --benchmark_out="$out_dir/estimator_benchmarks.json" --benchmark_out_format=json "${flags[@]}"
   truth_log=$("$build/bin/estbench" simulate scenarios/pick_and_place.yaml --rate 10000 \
