@@ -26,5 +26,6 @@ void register_measure_command(CLI::App& app, CommandAction& action);
 void register_run_command(CLI::App& app, CommandAction& action);
 void register_leaderboard_command(CLI::App& app, CommandAction& action);
 void register_apply_command(CLI::App& app, CommandAction& action);
+void register_tune_command(CLI::App& app, CommandAction& action);
 
 }  // namespace estbench::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     estbench::cli::register_run_command(app, action);
     estbench::cli::register_leaderboard_command(app, action);
     estbench::cli::register_apply_command(app, action);
+    estbench::cli::register_tune_command(app, action);
 
     try {
         app.parse(argc, argv);

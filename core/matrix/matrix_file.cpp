@@ -220,7 +220,8 @@ Matrix load_matrix(const std::filesystem::path& file) {
     }
     const YamlPlace top(file, root, "");
     top.require_mapping({"name", "scenarios", "rates_hz", "sensors", "seeds", "estimators",
-                         "truth_rate_hz", "scoring", "limits", "keep"});
+                         "truth_rate_hz", "scoring", "limits", "keep",
+                         "tuning"});  // tuning: read by `estbench tune` (core/tuning)
 
     Matrix matrix;
     matrix.file = file;

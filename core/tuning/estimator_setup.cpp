@@ -1,0 +1,22 @@
+#include "tuning/estimator_setup.hpp"
+
+namespace estbench {
+
+EstimatorSetup tuning_estimator_setup(const PositionLog& log, double rate_hz,
+                                      const SensorModel& sensor,
+                                      const std::vector<double>& parameter_values) {
+    EstimatorSetup setup;
+    setup.joint_count = log.joint_count();
+    setup.nominal_period_s = 1.0 / rate_hz;
+    setup.sensor.noise_bound_rad = sensor.declared_noise_bound_rad();
+    setup.sensor.quantization_step_rad = sensor.declared_quantization_step_rad();
+    setup.parameter_values = parameter_values;
+    return setup;
+}
+
+double scoring_start_s(const PluginInfo& plugin, double matrix_warmup_s) {
+    (void)plugin;  // ABI 1.0 plugins declare no warm-up time
+    return matrix_warmup_s;
+}
+
+}  // namespace estbench
