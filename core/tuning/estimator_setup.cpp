@@ -1,5 +1,7 @@
 #include "tuning/estimator_setup.hpp"
 
+#include <algorithm>
+
 namespace estbench {
 
 EstimatorSetup tuning_estimator_setup(const PositionLog& log, double rate_hz,
@@ -14,9 +16,9 @@ EstimatorSetup tuning_estimator_setup(const PositionLog& log, double rate_hz,
     return setup;
 }
 
-double scoring_start_s(const PluginInfo& plugin, double matrix_warmup_s) {
-    (void)plugin;  // ABI 1.0 plugins declare no warm-up time
-    return matrix_warmup_s;
+double scoring_start_s(const PluginLibrary& library, double matrix_warmup_s, double first_sample_s) {
+    const double own = plugin_warmup_s(library);
+    return own > 0.0 ? std::max(matrix_warmup_s, first_sample_s + own) : matrix_warmup_s;
 }
 
 }  // namespace estbench

@@ -54,14 +54,15 @@ std::size_t parameter_index(const PluginInfo& plugin, const std::string& name, c
 
 }  // namespace
 
-SearchSpace make_search_space(const PluginInfo& plugin, const TuningOverride* override) {
+SearchSpace make_search_space(const PluginInfo& plugin, const std::vector<SearchRange>& declared,
+                              const TuningOverride* override) {
     SearchSpace space;
     space.plugin_id = plugin.id;
     std::vector<SearchRange> ranges;
     std::vector<bool> from_matrix(plugin.parameters.size(), false);
     for (std::size_t i = 0; i < plugin.parameters.size(); ++i) {
         space.base_values.push_back(plugin.parameters[i].default_value);
-        ranges.push_back(declared_range(plugin, i));
+        ranges.push_back(i < declared.size() ? declared[i] : SearchRange{});
     }
     if (override) {
         for (const TuningOverride::Range& r : override->search) {

@@ -32,11 +32,15 @@ struct SearchSpace {
     std::string description() const;
 };
 
-// The range a plugin declares for parameter `index` (ABI 1.1); fixed for a 1.0 plugin.
-SearchRange declared_range(const PluginInfo& plugin, std::size_t index);
+// The ranges a plugin declares (ABI 1.1 descriptor `tuning`), one per parameter: fixed for a
+// 1.0 plugin, a NULL table, or an entry that is not a valid range inside the parameter's
+// [min_value, max_value] (low < high; low > 0 on a log scale).
+std::vector<SearchRange> declared_ranges(const PluginLibrary& library);
 
-// Declared ranges, replaced or extended by `override` (may be null). Throws MatrixError naming
-// the override's place for an unknown parameter or a range outside [min_value, max_value].
-SearchSpace make_search_space(const PluginInfo& plugin, const TuningOverride* override);
+// `declared` ranges (one per parameter, or empty: none), replaced or extended by `override`
+// (may be null). Throws MatrixError naming the override's place for an unknown parameter or a
+// range outside [min_value, max_value].
+SearchSpace make_search_space(const PluginInfo& plugin, const std::vector<SearchRange>& declared,
+                              const TuningOverride* override);
 
 }  // namespace estbench

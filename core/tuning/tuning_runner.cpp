@@ -253,7 +253,8 @@ TuneSummary run_tuning(const TuneOptions& options) {
     std::vector<SearchSpace> spaces;
     for (const std::string& id : spec.plugins) {
         libraries.push_back(catalog.find(id));
-        spaces.push_back(libraries.back() ? make_search_space(libraries.back()->info(), spec.override_for(id))
+        spaces.push_back(libraries.back() ? make_search_space(libraries.back()->info(), declared_ranges(*libraries.back()),
+                                                            spec.override_for(id))
                                           : SearchSpace{id, {}, {}});
     }
 

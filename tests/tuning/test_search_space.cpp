@@ -40,7 +40,7 @@ TEST(SearchSpace, OverridesAddRangesAndFixValues) {
     o.plugin_id = "toy";
     o.search.push_back({"q", {SearchScale::log, 1e-6, 1e3}, "m.yaml:3: q"});
     o.fixed.push_back({"window", 8.0, "m.yaml:4: window"});
-    const SearchSpace space = make_search_space(two_parameter_plugin(), &o);
+    const SearchSpace space = make_search_space(two_parameter_plugin(), {}, &o);
     ASSERT_EQ(space.size(), 1u);
     EXPECT_EQ(space.dimensions[0].name, "q");
     EXPECT_TRUE(space.dimensions[0].from_matrix);
@@ -49,7 +49,7 @@ TEST(SearchSpace, OverridesAddRangesAndFixValues) {
 }
 
 TEST(SearchSpace, NoDeclarationAndNoOverrideMeansNothingSearched) {
-    const SearchSpace space = make_search_space(two_parameter_plugin(), nullptr);
+    const SearchSpace space = make_search_space(two_parameter_plugin(), {}, nullptr);
     EXPECT_EQ(space.size(), 0u);
     EXPECT_EQ(space.description(), "none");
     EXPECT_EQ(space.base_values, (std::vector<double>{0.01, 16}));
@@ -59,7 +59,7 @@ TEST(SearchSpace, RejectsUnknownParametersAndRangesOutsideTheDeclaredOnes) {
     TuningOverride unknown;
     unknown.search.push_back({"nope", {SearchScale::linear, 0, 1}, "m.yaml:7: tuning.estimators.toy.search.nope"});
     try {
-        make_search_space(two_parameter_plugin(), &unknown);
+        make_search_space(two_parameter_plugin(), {}, &unknown);
         FAIL() << "expected MatrixError";
     } catch (const MatrixError& e) {
         EXPECT_NE(std::string(e.what()).find("m.yaml:7"), std::string::npos);
@@ -67,10 +67,10 @@ TEST(SearchSpace, RejectsUnknownParametersAndRangesOutsideTheDeclaredOnes) {
     }
     TuningOverride wide;
     wide.search.push_back({"window", {SearchScale::integer, 0, 128}, "m.yaml:9: window"});
-    EXPECT_THROW(make_search_space(two_parameter_plugin(), &wide), MatrixError);
+    EXPECT_THROW(make_search_space(two_parameter_plugin(), {}, &wide), MatrixError);
     TuningOverride bad_fixed;
     bad_fixed.fixed.push_back({"window", 1000, "m.yaml:9: window"});
-    EXPECT_THROW(make_search_space(two_parameter_plugin(), &bad_fixed), MatrixError);
+    EXPECT_THROW(make_search_space(two_parameter_plugin(), {}, &bad_fixed), MatrixError);
 }
 
 }  // namespace
