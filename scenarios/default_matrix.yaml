@@ -66,3 +66,23 @@ keep:
   rates_hz: [50, 1000]
   seeds: [1]
   window_s: [0, 2.5]
+
+# `estbench tune` (docs/tuning.md): every estimator above tuned per rate and sensor on training
+# seeds 101-103 (never scored), with the same budget of evaluations for each (16 of the shared
+# global DIRECT phase + 8 of each objective's local BOBYQA refinement); the choices scored on
+# the 10 seeds of the leaderboard, tuned on all scenarios, on the scored one itself, and on the
+# other two (leave-one-scenario-out). Plugins that declare ABI 1.1 tuning ranges are searched
+# over those; the ranges below are for the plugins that declare none.
+tuning:
+  training_seeds: [101, 102, 103]
+  held_out_seeds: {count: 10, first: 1}
+  objective: vel_rmse           # mean over training scenarios x seeds x joints
+  budget: {global_evaluations: 16, local_evaluations: 8}
+  leave_one_scenario_out: true
+  estimators:
+    kalman:
+      search: {q: {low: 1.0e-8, high: 1.0e4, scale: log}}     # (rad/s^2)^2 per step
+    foaw_endfit:
+      search: {window_max: {low: 2, high: 64, scale: integer}} # samples
+    foaw_bestfit:
+      search: {window_max: {low: 2, high: 32, scale: integer}} # samples

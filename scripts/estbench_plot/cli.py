@@ -64,7 +64,7 @@ def run(argv):
     # only, never a window.
     import matplotlib
     matplotlib.use("Agg")
-    from . import rate_plot, time_plot, tradeoff_plot
+    from . import rate_plot, robustness_plot, time_plot, tradeoff_plot
     from .report import write_report
     from .style import ConfigStyles, apply_style
 
@@ -111,6 +111,15 @@ def run(argv):
         if figure:
             rate_figures.append(figure)
 
+    robustness_figures, tuning_lines = [], []
+    try:
+        figure = robustness_plot.make_robustness_figure(folder.directory, figures_dir)
+        if figure:
+            robustness_figures.append(figure)
+        tuning_lines = robustness_plot.robustness_table_lines(folder.directory)
+    except RunFolderError as error:
+        errors.append(f"robustness figure: {error}")
+
     for error in errors:
         _note("error", error)
     sections = [
@@ -120,9 +129,11 @@ def run(argv):
          "entries": tradeoff_figures},
         {"heading": "Error and cost against sampling rate", "intro": rate_plot.HOW_TO_READ,
          "entries": rate_figures},
+        {"heading": "Tuning: robustness to the motion", "intro": robustness_plot.HOW_TO_READ,
+         "entries": robustness_figures},
     ]
     report_path = folder.path("report.md")
-    write_report(folder, sections, problems + errors, report_path)
+    write_report(folder, sections, problems + errors, report_path, tuning_lines)
     written = {entry["file"] for section in sections for entry in section["entries"]}
     removed = remove_stale_figures(figures_dir, written)
     print(f"{PROGRAM}: wrote {len(written)} figures to {figures_dir} and {report_path}"
@@ -130,7 +141,7 @@ def run(argv):
     return 1 if errors else 0
 
 
-FIGURE_PREFIXES = ("time_", "tradeoff_", "rates_")
+FIGURE_PREFIXES = ("time_", "tradeoff_", "rates_", "robustness_")
 
 
 def remove_stale_figures(figures_dir, written):

@@ -260,8 +260,9 @@ def _plain(value):
     return "" if value is None else str(value)
 
 
-def write_report(run, figure_sections, problems, path):
-    """`figure_sections`: see _figures_section; `problems`: warning and error texts."""
+def write_report(run, figure_sections, problems, path, tuning_lines=()):
+    """`figure_sections`: see _figures_section; `problems`: warning and error texts;
+    `tuning_lines`: the robustness table of a tuned folder (robustness_plot), or none."""
     name = os.path.basename(os.path.normpath(run.directory))
     lines = [f"# estbench results: {name}", "",
              "Written by `scripts/plot_results.py` from the files of this run folder; "
@@ -271,6 +272,8 @@ def write_report(run, figure_sections, problems, path):
     lines += _winners_section(run) + [""]
     lines += _figures_section(figure_sections) + [""]
     lines += _leaderboard_section(run) + [""]
+    if tuning_lines:
+        lines += list(tuning_lines) + [""]
     benchmarks = _benchmarks_section(run)
     if benchmarks:
         lines += benchmarks + [""]
