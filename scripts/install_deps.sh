@@ -13,6 +13,7 @@ packages=(
   libcli11-dev            # command line
   liburdfdom-dev          # robot description (URDF)
   libtbb-dev              # parallel loops
+  libnlopt-dev libnlopt-cxx-dev  # NLopt: the derivative-free searches of `estbench tune`
   libssl-dev              # SHA-256 (OpenSSL libcrypto): run ids, file hashes, truth cache keys
   libgtest-dev            # tests
   libbenchmark-dev        # CPU cost benchmarks
