@@ -68,13 +68,13 @@ keep:
   window_s: [0, 2.5]
 
 # `estbench tune` (docs/tuning.md): every estimator above tuned per rate and sensor on training
-# seeds 101-103 (never scored), with the same budget of evaluations for each (16 of the shared
+# seeds 101-102 (never scored), with the same budget of evaluations for each (16 of the shared
 # global DIRECT phase + 8 of each objective's local BOBYQA refinement); the choices scored on
 # the 10 seeds of the leaderboard, tuned on all scenarios, on the scored one itself, and on the
 # other two (leave-one-scenario-out). Plugins that declare ABI 1.1 tuning ranges are searched
 # over those; the ranges below are for the plugins that declare none.
 tuning:
-  training_seeds: [101, 102, 103]
+  training_seeds: [101, 102]
   held_out_seeds: {count: 10, first: 1}
   objective: vel_rmse           # mean over training scenarios x seeds x joints
   budget: {global_evaluations: 16, local_evaluations: 8}
@@ -85,4 +85,4 @@ tuning:
     foaw_endfit:
       search: {window_max: {low: 2, high: 64, scale: integer}} # samples
     foaw_bestfit:
-      search: {window_max: {low: 2, high: 32, scale: integer}} # samples
+      search: {window_max: {low: 2, high: 16, scale: integer}} # samples; O(window) per sample
