@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace estbench {
 namespace {
 
@@ -106,6 +108,16 @@ TEST(TuningSpec, BadValuesNameTheirKey) {
     EXPECT_NE(error_of(dir, "tuning:\n  estimators:\n    kalman:\n      search: {q: {low: 1, high: 2}}\n      fixed: {q: 1}\n")
                   .find("both searched and fixed"),
               std::string::npos);
+}
+
+TEST(TuningSpec, TheDefaultMatrixTrainsOnSeedsItNeverScores) {
+    const Matrix matrix = load_matrix(std::string(ESTBENCH_SOURCE_DIR) + "/scenarios/default_matrix.yaml");
+    const TuningSpec spec = load_tuning_spec(matrix);
+    EXPECT_TRUE(spec.present);
+    EXPECT_EQ(spec.held_out_seeds, matrix.seeds);  // the leaderboard's own seeds
+    for (std::uint64_t seed : spec.training_seeds)
+        EXPECT_EQ(std::count(matrix.seeds.begin(), matrix.seeds.end(), seed), 0) << seed;
+    EXPECT_EQ(spec.plugins.size(), 4u);
 }
 
 }  // namespace
