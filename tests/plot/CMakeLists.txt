@@ -5,7 +5,7 @@ set(ESTBENCH_PLOT_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python interpreter with matplotlib and numpy, for the figure tests")
 set(plot_test_environment MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1)
 
-foreach(unit configurations tables time_configs plot_results plot_options plot_failures)
+foreach(unit configurations tables time_configs plot_results plot_options plot_failures robustness)
   add_test(NAME plot.${unit}
            COMMAND ${ESTBENCH_PLOT_PYTHON} -m unittest -v test_${unit}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
