@@ -1,6 +1,7 @@
 #include "tuning/estimator_setup.hpp"
 
-#include <algorithm>
+#include "runner/sensor_description.hpp"
+#include "scoring/warmup_start.hpp"
 
 namespace estbench {
 
@@ -10,15 +11,13 @@ EstimatorSetup tuning_estimator_setup(const PositionLog& log, double rate_hz,
     EstimatorSetup setup;
     setup.joint_count = log.joint_count();
     setup.nominal_period_s = 1.0 / rate_hz;
-    setup.sensor.noise_bound_rad = sensor.declared_noise_bound_rad();
-    setup.sensor.quantization_step_rad = sensor.declared_quantization_step_rad();
+    setup.sensor = describe_sensor(sensor);
     setup.parameter_values = parameter_values;
     return setup;
 }
 
-double scoring_start_s(const PluginLibrary& library, double matrix_warmup_s, double first_sample_s) {
-    const double own = plugin_warmup_s(library);
-    return own > 0.0 ? std::max(matrix_warmup_s, first_sample_s + own) : matrix_warmup_s;
+double tuning_scoring_start_s(const PluginLibrary& library, double matrix_warmup_s, double first_sample_s) {
+    return scoring_start_s(matrix_warmup_s, first_sample_s, library.info().warmup_s);
 }
 
 }  // namespace estbench

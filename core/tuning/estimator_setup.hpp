@@ -15,11 +15,7 @@ EstimatorSetup tuning_estimator_setup(const PositionLog& log, double rate_hz,
                                       const SensorModel& sensor,
                                       const std::vector<double>& parameter_values);
 
-// The plugin's declared warm-up time (ABI 1.1 warmup_s; 0 for a 1.0 plugin).
-double plugin_warmup_s(const PluginLibrary& library);
-
-// Estimates before this time are not scored: the matrix's warm-up, or the plugin's own
-// warm-up counted from the log's first sample when that is later.
-double scoring_start_s(const PluginLibrary& library, double matrix_warmup_s, double first_sample_s);
+// Estimates before this time are not scored: as a matrix run (scoring/warmup_start.hpp).
+double tuning_scoring_start_s(const PluginLibrary& library, double matrix_warmup_s, double first_sample_s);
 
 }  // namespace estbench

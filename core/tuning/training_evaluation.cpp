@@ -77,7 +77,7 @@ ObjectiveValue evaluate_on_logs(const std::shared_ptr<const PluginLibrary>& libr
         if (!run.ok()) return failed("seed " + std::to_string(log->seed) + ": " + run.failure->message);
         const std::vector<double> values =
             joint_metric(*log, run.estimates, library->info().warmup_samples,
-                         scoring_start_s(*library, settings.warmup_s,
+                         tuning_scoring_start_s(*library, settings.warmup_s,
                                          log->log.time_s.empty() ? 0.0 : log->log.time_s.front()), settings.metric);
         for (double v : values) {
             if (!std::isfinite(v))
