@@ -9,8 +9,9 @@
 # encoder quantization, to a third scenario (a chirp), and across tuning: a Kalman q sweep for
 # the delay/overshoot trade-off, FOAW window caps and both best-fit band tests.
 #
-# 3 scenarios x 5 rates x 2 sensors x 10 seeds = 300 cells; 12 estimator configurations:
-# 3600 runs, every one of them at every rate with every seed.
+# 3 scenarios x 5 rates x 2 sensors x 10 seeds = 300 cells; 36 estimator configurations of
+# 13 plugins: 10,800 runs, every one of them at every rate with every seed. Then the tuning
+# section below tunes every plugin per rate and sensor on seeds the leaderboard never trains on.
 name: default                   # the run folder: results/default
 
 scenarios:                      # files, relative to this file's folder
@@ -51,6 +52,44 @@ estimators:
   - plugin: foaw_bestfit
     parameters:
       band_test: [0, 1]
+  # The Kalman family beside the paper's filter (docs/estimators.md): constant velocity
+  # (2 states) and constant jerk (4 states), the adaptive bank (no tuning knob), and the RTS
+  # smoother of the 3-state model at three of the filter's q (non-causal, ranked apart).
+  - plugin: kalman_cv
+    parameters:
+      q: [0.000001, 0.001, 1]        # (rad/s)^2 per step
+  - plugin: kalman_cj
+    parameters:
+      q: [0.01, 1, 100]              # (rad/s^3)^2 per step
+  - plugin: kalman_adaptive
+  - plugin: kalman_rts
+    parameters:
+      order: [3]
+      q: [0.0001, 0.01, 1]           # (rad/s^2)^2 per step, as kalman's
+  # The field's causal estimators, each knob in physical units, three values a decade or more
+  # apart (the tuning below finds each one's best per rate and sensor).
+  - plugin: savitzky_golay
+    parameters:
+      window_s: [0.1, 0.4, 1.6]      # s, order 2
+  - plugin: alpha_beta_gamma
+    parameters:
+      q_c: [0.05, 0.5, 5]            # (rad/s^3)^2/Hz
+  - plugin: butterworth_difference
+    parameters:
+      cutoff_hz: [1, 3, 10]          # Hz
+  - plugin: levant_differentiator
+    parameters:
+      lipschitz_bound: [3, 30, 300]  # rad/s^3
+  # End-fit FOAW with its window capped in seconds (20 ms at every rate) instead of samples.
+  - plugin: foaw_endfit
+    parameters:
+      window_max_s: [0.02]           # s
+  # The centred Savitzky-Golay smoother (non-causal, ranked apart): O(window) per sample, so
+  # one window (100 ms, order 2).
+  - plugin: savitzky_golay_centred
+    parameters:
+      window_s: [0.1]                # s
+      order: [2]
 
 scoring:
   warmup_s: 0.5                 # estimates before 0.5 s are not scored (plus each plugin's own warm-up)
@@ -80,8 +119,10 @@ tuning:
   budget: {global_evaluations: 16, local_evaluations: 8}
   leave_one_scenario_out: true
   estimators:
-    kalman:
-      search: {q: {low: 1.0e-8, high: 1.0e4, scale: log}}     # (rad/s^2)^2 per step
+    # The centred smoother costs O(window) per sample (about 1 us per joint-sample for 0.1 s
+    # at 10 kHz): its window is held at 0.1 s, order 2, and it is scored, not searched.
+    savitzky_golay_centred:
+      fixed: {window_s: 0.1, order: 2}
     foaw_endfit:
       search: {window_max: {low: 2, high: 64, scale: integer}} # samples
     foaw_bestfit:
