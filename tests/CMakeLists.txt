@@ -13,12 +13,15 @@ function(estbench_add_test name)
     ESTBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}"
     ESTBENCH_TEST_PLUGIN_DIR="${ESTBENCH_TEST_PLUGIN_DIR}"
+    ESTBENCH_HOSTILE_PLUGIN_DIR="${ESTBENCH_HOSTILE_PLUGIN_DIR}"
     ESTBENCH_CLI="$<TARGET_FILE:estbench>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 # Misbehaving and example plugins used by the tests, each a real shared library.
 set(ESTBENCH_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
+# Raw-C libraries that misbehave at load, unload or in a call: one folder each, <dir>/<name>/.
+set(ESTBENCH_HOSTILE_PLUGIN_DIR ${CMAKE_BINARY_DIR}/hostile_plugins)
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)

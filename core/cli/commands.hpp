@@ -1,6 +1,8 @@
 // Each subcommand registers itself on the application; its action returns the exit code.
 #pragma once
 
+#include "plugin_host/plugin_catalog.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -12,10 +14,15 @@ namespace estbench::cli {
 // Options every command that loads plugins shares.
 struct PluginFolderOption {
     std::vector<std::filesystem::path> folders;  // --plugin-dir, searched before the defaults
+    std::vector<std::string> choices;            // --plugin ID=PATH
+    double scan_timeout_s = 10.0;                // --scan-timeout
 };
 
-// Adds --plugin-dir to a subcommand.
+// Adds --plugin-dir, --plugin and --scan-timeout to a subcommand.
 void add_plugin_folder_option(CLI::App& command, PluginFolderOption& option);
+
+// The catalog options those give. Throws PluginChoiceError for a malformed --plugin.
+CatalogOptions catalog_options(const PluginFolderOption& option);
 
 // A subcommand's action; it returns the process exit code.
 using CommandAction = std::function<int()>;

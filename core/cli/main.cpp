@@ -12,6 +12,23 @@ void add_plugin_folder_option(CLI::App& command, PluginFolderOption& option) {
     command.add_option("--plugin-dir", option.folders,
                        "Extra folder to search for estimator plugins (repeatable); searched "
                        "before ESTBENCH_PLUGIN_PATH and the built-in plugin folder");
+    command.add_option("--plugin", option.choices,
+                       "ID=PATH: use this library for plugin id ID (repeatable); required when "
+                       "several libraries give the same id, which is otherwise an error");
+    command.add_option("--scan-timeout", option.scan_timeout_s,
+                       "Seconds each library's scanner process may take to load, describe and "
+                       "unload it before it is refused (default 10)")
+        ->check(CLI::PositiveNumber);
+}
+
+CatalogOptions catalog_options(const PluginFolderOption& option) {
+    CatalogOptions options;
+    options.scan.timeout_s = option.scan_timeout_s;
+    for (const std::string& text : option.choices) {
+        auto [id, path] = parse_plugin_choice(text);
+        options.chosen[id] = std::filesystem::absolute(path);
+    }
+    return options;
 }
 
 }  // namespace estbench::cli

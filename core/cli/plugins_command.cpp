@@ -1,6 +1,10 @@
-// `estbench plugins`: lists every plugin found, and every file refused with the reason.
+// `estbench plugins`: lists every plugin found (with its library's SHA-256), and every file
+// refused with the reason (on stdout, and as a warning on stderr). Each library is scanned in a
+// child process first, so one that crashes, hangs or exits at load or unload is only refused.
 #include "cli/commands.hpp"
 #include "plugin_host/plugin_catalog.hpp"
+
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <memory>
@@ -12,6 +16,7 @@ namespace {
 void print_plugin(const PluginInfo& info) {
     std::cout << info.id << "  " << info.version << "  (" << info.file.string() << ")\n"
               << "    " << info.description << "\n"
+              << "    sha256 " << info.sha256 << "\n"
               << "    ABI " << info.abi_version_major << "." << info.abi_version_minor << ", "
               << (info.is_causal ? "causal" : "non-causal") << ", "
               << (info.reports_variance ? "reports variances" : "no variances")
@@ -34,15 +39,18 @@ void register_plugins_command(CLI::App& app, CommandAction& action) {
     command->callback([&action, options] {
         action = [options] {
             const auto folders = plugin_search_path(options->folders);
-            const PluginCatalog catalog = PluginCatalog::discover(folders);
+            const PluginCatalog catalog = PluginCatalog::discover(folders, catalog_options(*options));
             for (const auto& plugin : catalog.plugins()) print_plugin(plugin->info());
             if (catalog.plugins().empty()) {
                 std::cout << "no plugins found; searched:";
                 for (const auto& f : folders) std::cout << " " << f.string();
                 std::cout << "\n";
             }
-            for (const auto& refused : catalog.refused())
+            for (const auto& refused : catalog.refused()) {
                 std::cout << "refused  " << refused.file.string() << ": " << refused.reason << "\n";
+                spdlog::warn("plugin file refused: {}: {}", refused.file.string(), refused.reason);
+            }
+            std::cout.flush();
             return 0;
         };
     });

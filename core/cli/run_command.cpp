@@ -24,6 +24,8 @@ struct RunCommandOptions {
     bool resume = false;
     bool truth_only = false;
     std::string cache_dir;
+    double memory_limit_mib = 0.0;  // 0: the matrix's limits.memory_mib
+    double cpu_time_limit_s = 0.0;  // 0: the matrix's limits.cpu_time_s
     PluginFolderOption plugins;
 };
 
@@ -52,6 +54,14 @@ void register_run_command(CLI::App& app, CommandAction& action) {
     command->add_flag("--truth-only", options->truth_only,
                       "Only simulate and cache the truth of the (shard's) scenarios, then stop: "
                       "warms a shared --cache-dir before the shards of a cluster run start");
+    command->add_option("--memory-limit", options->memory_limit_mib,
+                        "Address-space limit of each run's worker process, MiB (overrides the "
+                        "matrix's limits.memory_mib; default 8192)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--cpu-limit", options->cpu_time_limit_s,
+                        "CPU-time limit of each run's worker process, s (overrides the matrix's "
+                        "limits.cpu_time_s; default: none)")
+        ->check(CLI::PositiveNumber);
     add_plugin_folder_option(*command, options->plugins);
     command->callback([&action, options] {
         action = [options] {
@@ -63,6 +73,9 @@ void register_run_command(CLI::App& app, CommandAction& action) {
             run.shard = parse_shard(options->shard);
             run.resume = options->resume;
             run.plugin_folders = options->plugins.folders;
+            run.catalog = catalog_options(options->plugins);
+            if (options->memory_limit_mib > 0.0) run.memory_limit_mib = options->memory_limit_mib;
+            if (options->cpu_time_limit_s > 0.0) run.cpu_time_limit_s = options->cpu_time_limit_s;
             run.cache_dir = options->cache_dir;
             run.command_line = command_line_text();
             run.progress_bar = ::isatty(STDERR_FILENO) == 1;

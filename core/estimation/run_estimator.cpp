@@ -1,5 +1,7 @@
 #include "estimation/run_estimator.hpp"
 
+#include "plugin_host/output_bounds.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,24 +32,29 @@ std::string number_text(double value) {
     return text;
 }
 
-// The first value that breaks the host's promise to its callers: finite estimates,
-// finite non-negative variances.
+// The first value that breaks the host's promise to its callers: finite estimates within
+// their physical bounds (plugin_host/output_bounds.hpp), non-negative variances within the
+// squares of those bounds.
 std::optional<RunFailure> find_invalid(const EstimateView& view, std::size_t sample, double time_s) {
     struct Block {
         const char* quantity;
         std::span<const double> values;
         bool is_variance;
+        double bound;  // |value| <= bound
     };
-    const Block blocks[] = {{"position", view.position_rad, false},
-                            {"velocity", view.velocity_rad_s, false},
-                            {"acceleration", view.acceleration_rad_s2, false},
-                            {"position_variance", view.position_variance, true},
-                            {"velocity_variance", view.velocity_variance, true},
-                            {"acceleration_variance", view.acceleration_variance, true}};
+    constexpr double p = kMaxAbsPositionRad, w = kMaxAbsVelocityRadS, a = kMaxAbsAccelerationRadS2;
+    const Block blocks[] = {{"position", view.position_rad, false, p},
+                            {"velocity", view.velocity_rad_s, false, w},
+                            {"acceleration", view.acceleration_rad_s2, false, a},
+                            {"position_variance", view.position_variance, true, p * p},
+                            {"velocity_variance", view.velocity_variance, true, w * w},
+                            {"acceleration_variance", view.acceleration_variance, true, a * a}};
     for (const Block& block : blocks) {
         for (std::size_t j = 0; j < block.values.size(); ++j) {
             const double v = block.values[j];
-            if (std::isfinite(v) && !(block.is_variance && v < 0.0)) continue;
+            if (std::isfinite(v) && !(block.is_variance && v < 0.0) && std::fabs(v) <= block.bound)
+                continue;
+            const bool out_of_bounds = std::isfinite(v) && !(block.is_variance && v < 0.0);
             RunFailure failure;
             failure.kind = RunFailureKind::invalid_output;
             failure.sample_index = sample;
@@ -58,8 +65,9 @@ std::optional<RunFailure> find_invalid(const EstimateView& view, std::size_t sam
             failure.message = "invalid output at sample " + std::to_string(sample) + " (t = " +
                               number_text(time_s) + " s): " + block.quantity + " of joint " +
                               std::to_string(j + 1) + " is " + number_text(v) +
-                              (block.is_variance ? ", expected a finite value >= 0"
-                                                 : ", expected a finite value");
+                              (out_of_bounds ? ", beyond the physical bound " + number_text(block.bound)
+                               : block.is_variance ? std::string(", expected a finite value >= 0")
+                                                   : std::string(", expected a finite value"));
             return failure;
         }
     }

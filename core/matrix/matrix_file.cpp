@@ -236,8 +236,10 @@ Matrix load_matrix(const std::filesystem::path& file) {
     if (auto p = top.child("truth_rate_hz"); p.present()) matrix.truth_rate_hz = p.as_positive_number();
     matrix.scoring = read_scoring(top.child("scoring"));
     if (auto limits = top.child("limits"); limits.present()) {
-        limits.require_mapping({"timeout_s"});
+        limits.require_mapping({"timeout_s", "memory_mib", "cpu_time_s"});
         if (auto p = limits.child("timeout_s"); p.present()) matrix.timeout_s = p.as_positive_number();
+        if (auto p = limits.child("memory_mib"); p.present()) matrix.memory_limit_mib = p.as_positive_number();
+        if (auto p = limits.child("cpu_time_s"); p.present()) matrix.cpu_time_limit_s = p.as_positive_number();
     }
     matrix.keep = read_keep(top.child("keep"));
     check_rates_divide_truth(matrix, rates_place);

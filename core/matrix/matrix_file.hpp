@@ -57,6 +57,10 @@ struct Matrix {
     double truth_rate_hz = 10000.0;  // the dense truth every sensor samples
     MatrixScoring scoring;
     double timeout_s = 120.0;        // per run: an estimator still running after this is killed
+    // Per run worker: address space (RLIMIT_AS), MiB. 8 GiB: two jobs on a 24 GiB machine
+    // leave 8 GiB to the system and the runner.
+    double memory_limit_mib = 8192.0;
+    std::optional<double> cpu_time_limit_s;  // per run worker (RLIMIT_CPU); none by default
     KeepRule keep;
 };
 

@@ -44,6 +44,8 @@ std::string run_id(const RunIdentity& identity) {
     };
     add("estimator", identity.estimator);
     add("plugin_version", identity.plugin_version);
+    // Only when known, so that ids computed without a library file (tests) keep their values.
+    if (!identity.plugin_sha256.empty()) add("plugin_sha256", identity.plugin_sha256);
     add("params", identity.params);
     add("scenario", identity.scenario);
     add("scenario_hash", identity.scenario_hash);

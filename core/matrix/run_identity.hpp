@@ -13,6 +13,7 @@ namespace estbench {
 struct RunIdentity {
     std::string estimator;       // plugin id
     std::string plugin_version;
+    std::string plugin_sha256;   // of the library file: two libraries never share a run id
     std::string params;          // canonical "name=value;..." (format_parameters)
     std::string scenario;        // name
     std::string scenario_hash;   // the scenario's content hash

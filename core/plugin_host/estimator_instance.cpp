@@ -1,6 +1,7 @@
 #include "plugin_host/estimator_instance.hpp"
 
 #include <charconv>
+#include <exception>
 #include <cmath>
 #include <limits>
 
@@ -9,6 +10,28 @@ namespace estbench {
 namespace {
 constexpr std::size_t kErrorCapacity = 1024;
 constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+// The plugin's message, read only inside the buffer whatever the plugin wrote: the host
+// passes capacity - 1 and keeps the last byte NUL, so an unterminated message is cut, not
+// read past.
+std::string message_of(std::vector<char>& error) {
+    error.back() = '\0';
+    std::string text(error.data());
+    return text.empty() ? std::string("(the plugin gave no message)") : text;
+}
+
+// An exception that escaped a plugin's C function (the ABI forbids it), as a sentence.
+std::string escaped_exception_text(const char* function) {
+    try {
+        throw;
+    } catch (const std::exception& e) {
+        return std::string("let a C++ exception escape its ") + function +
+               " function (the C ABI forbids it): " + e.what();
+    } catch (...) {
+        return std::string("let an exception of unknown type escape its ") + function +
+               " function (the C ABI forbids it)";
+    }
+}
 
 // The shortest text that reads back as the same time: "0.25", not "0.250000".
 std::string time_text(double time_s) {
@@ -34,15 +57,30 @@ EstimatorInstance::EstimatorInstance(std::shared_ptr<const PluginLibrary> librar
     args.parameter_values = setup.parameter_values.data();
     args.parameter_count = static_cast<std::uint32_t>(setup.parameter_values.size());
     const estbench_descriptor& d = library_->descriptor();
-    if (d.create(&args, &handle_, error_.data(), error_.size()) != ESTBENCH_STATUS_OK) {
+    estbench_status status = ESTBENCH_STATUS_ERROR;
+    try {
+        status = d.create(&args, &handle_, error_.data(), error_.size() - 1);
+    } catch (...) {
+        handle_ = nullptr;
+        throw PluginError("plugin '" + info().id + "' " + escaped_exception_text("create"));
+    }
+    if (status != ESTBENCH_STATUS_OK) {
         handle_ = nullptr;
         throw PluginError("plugin '" + info().id + "' failed to create an estimator: " +
-                          std::string(error_.data()));
+                          message_of(error_));
     }
+    if (handle_ == nullptr)
+        throw PluginError("plugin '" + info().id +
+                          "' reported success from create but gave no instance (NULL)");
 }
 
 EstimatorInstance::~EstimatorInstance() {
-    if (handle_ != nullptr) library_->descriptor().destroy(handle_);
+    if (handle_ == nullptr) return;
+    try {
+        library_->descriptor().destroy(handle_);
+    } catch (...) {
+        // Nothing to report to from a destructor; the instance is gone either way.
+    }
 }
 
 EstimateView EstimatorInstance::update(double time_s, std::span<const double> position_rad,
@@ -56,10 +94,16 @@ EstimateView EstimatorInstance::update(double time_s, std::span<const double> po
                           variances ? base + 5 * n : nullptr};
     estbench_sample sample{time_s, position_rad.data(), missed_samples};
     error_[0] = '\0';
-    if (library_->descriptor().update(handle_, &sample, &out, error_.data(), error_.size()) !=
-        ESTBENCH_STATUS_OK)
+    estbench_status status = ESTBENCH_STATUS_ERROR;
+    try {
+        status = library_->descriptor().update(handle_, &sample, &out, error_.data(), error_.size() - 1);
+    } catch (...) {
+        throw PluginError("plugin '" + info().id + "' failed at t = " + time_text(time_s) + " s: it " +
+                          escaped_exception_text("update"));
+    }
+    if (status != ESTBENCH_STATUS_OK)
         throw PluginError("plugin '" + info().id + "' failed at t = " + time_text(time_s) +
-                          " s: " + std::string(error_.data()));
+                          " s: " + message_of(error_));
     auto block = [&](std::size_t i) { return std::span<const double>(base + i * n, n); };
     EstimateView view{block(0), block(1), block(2), {}, {}, {}};
     if (variances) {

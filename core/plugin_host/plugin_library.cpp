@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <exception>
 #include <regex>
+#include <set>
 
 namespace estbench {
 
@@ -44,10 +45,14 @@ std::string check_descriptor(const estbench_descriptor& d) {
         return "descriptor lacks a create, update or destroy function";
     if (d.parameter_count > 0 && d.parameters == nullptr)
         return "descriptor declares parameters but gives none";
+    std::set<std::string> names;
     for (std::uint32_t i = 0; i < d.parameter_count; ++i) {
         const estbench_parameter_info& p = d.parameters[i];
         if (p.name == nullptr || !std::regex_match(p.name, identifier))
             return "parameter " + std::to_string(i) + " has no valid name";
+        if (!names.insert(p.name).second)
+            return "two parameters are named '" + std::string(p.name) +
+                   "' (names must be unique: a setting could not say which one it sets)";
         if (!(p.min_value <= p.default_value && p.default_value <= p.max_value))
             return "parameter '" + std::string(p.name) + "' has a default outside its range";
     }
@@ -82,7 +87,7 @@ PluginLibrary::PluginLibrary(std::unique_ptr<Handle> handle, const estbench_desc
 PluginLibrary::~PluginLibrary() = default;
 
 std::variant<std::shared_ptr<const PluginLibrary>, RefusedPlugin> PluginLibrary::open(
-    const std::filesystem::path& file) {
+    const std::filesystem::path& file, const std::string& sha256) {
     auto handle = std::make_unique<Handle>();
     try {
         handle->library.load(boost::dll::fs::path(file.string()),
@@ -109,6 +114,7 @@ std::variant<std::shared_ptr<const PluginLibrary>, RefusedPlugin> PluginLibrary:
     if (std::string reason = check_descriptor(*descriptor); !reason.empty())
         return RefusedPlugin{file, "invalid descriptor: " + reason};
     PluginInfo info = copy_info(*descriptor, file);
+    info.sha256 = sha256;
     return std::shared_ptr<const PluginLibrary>(
         new PluginLibrary(std::move(handle), descriptor, std::move(info)));
 }

@@ -33,6 +33,7 @@ struct PluginInfo {
     std::uint32_t abi_version_major = 0;
     std::uint32_t abi_version_minor = 0;
     std::filesystem::path file;
+    std::string sha256;  // of the library file, hex; set by the catalog from its scan
 };
 
 class PluginLibrary;
@@ -47,9 +48,12 @@ struct RefusedPlugin {
 // any shared_ptr to it lives; every estimator instance holds one.
 class PluginLibrary {
 public:
-    // Returns the library or the reason the file was refused. Never throws.
+    // Returns the library or the reason the file was refused. Never throws. This runs the
+    // library's load-time code in the calling process: outside the scanner (plugin_scanner),
+    // call it only for a file whose scan passed.
+    // `sha256` (the file's, from its scan) is copied into info().
     static std::variant<std::shared_ptr<const PluginLibrary>, RefusedPlugin> open(
-        const std::filesystem::path& file);
+        const std::filesystem::path& file, const std::string& sha256 = {});
 
     ~PluginLibrary();
     PluginLibrary(const PluginLibrary&) = delete;

@@ -145,7 +145,8 @@ std::vector<RunRow> read_run_rows(const std::filesystem::path& file) {
             const auto status = parse_run_status(f[7]);
             if (!status)
                 fail_at(rows, 8, names[7], "expected a status (ok, crashed, timeout, error, "
-                                           "invalid_output, failed_to_load), found '" +
+                                           "invalid_output, failed_to_load, out_of_memory, "
+                                           "cpu_time_exceeded), found '" +
                                                std::string(f[7]) + "'");
             row.status = *status;
             row.message = std::string(f[8]);

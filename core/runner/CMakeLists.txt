@@ -7,8 +7,8 @@ if(NOT git_result EQUAL 0 OR estbench_configured_commit STREQUAL "")
   set(estbench_configured_commit "unknown")
 endif()
 
+# child_process.cpp is built into estbench_plugin_host (its plugin scanner forks too).
 add_library(estbench_runner STATIC
-  child_process.cpp
   truth_cache.cpp
   matrix_plan.cpp
   run_execution.cpp

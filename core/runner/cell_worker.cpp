@@ -9,6 +9,7 @@
 #include "sensor/sensor_model.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <sstream>
 
@@ -31,6 +32,34 @@ std::string seconds_text(double s) { return number_text(s) + " s"; }
 
 // The run's rows from its child's outcome: the child's own rows when it finished, a status
 // of the runner's making when it did not.
+std::string mib_text(double bytes) { return number_text(std::round(bytes / (1024.0 * 1024.0))) + " MiB"; }
+
+// A failed run that hit a resource limit gets that limit's status, with what was measured.
+void apply_limit_status(const ChildOutcome& outcome, const ChildLimits& limits, RunStatus& status,
+                        std::vector<RunRow>& rows, std::string& csv, const PlannedRun& run) {
+    if (status == RunStatus::ok || status == RunStatus::timeout) return;
+    std::string first_message = rows.empty() ? std::string() : rows.front().message;
+    if (outcome.exceeded_cpu_time(limits)) {
+        status = RunStatus::cpu_time_exceeded;
+        rows = failure_rows(run, status, "used " + number_text(outcome.cpu_time_s) +
+                                             " s of CPU time, more than limits.cpu_time_s = " +
+                                             seconds_text(*limits.cpu_time_s) + "; the worker " +
+                                             outcome.describe());
+    } else if (outcome.reached_memory_limit(limits)) {
+        if (first_message.empty() && !csv.empty())  // the run's own rows, from the child
+            first_message = "the run failed with status " + std::string(run_status_name(status));
+        status = RunStatus::out_of_memory;
+        rows = failure_rows(run, status, "reached limits.memory_mib = " +
+                                             mib_text(static_cast<double>(*limits.memory_bytes)) +
+                                             " (peak resident " +
+                                             mib_text(static_cast<double>(outcome.max_resident_bytes)) +
+                                             "); then " + (first_message.empty() ? "the worker " + outcome.describe() : first_message));
+    } else {
+        return;
+    }
+    csv.clear();
+}
+
 std::vector<RunRow> rows_from_outcome(const PlannedRun& run, const ChildOutcome& outcome,
                                       double timeout_s, RunStatus& status, std::string& csv) {
     if (outcome.kind == ChildOutcome::Kind::timed_out) {
@@ -85,6 +114,13 @@ void write_run_result(const std::filesystem::path& output_dir, const PlannedRun&
     write_runs_csv(run_folder::run_result_file(output_dir, run.run_id), rows);
 }
 
+ChildLimits run_worker_limits(const Matrix& matrix) {
+    ChildLimits limits;
+    limits.memory_bytes = static_cast<std::uint64_t>(matrix.memory_limit_mib * 1024.0 * 1024.0);
+    limits.cpu_time_s = matrix.cpu_time_limit_s;
+    return limits;
+}
+
 int run_cell(const CellJob& job, int report_fd) {
     const MatrixPlan& plan = job.plan;
     const CellKey& cell = plan.cells[job.cell];
@@ -103,6 +139,7 @@ int run_cell(const CellJob& job, int report_fd) {
     const KeepRule& keep = plan.matrix.keep;
     const TimeWindow window{keep.window_begin_s, keep.window_end_s};
     const double timeout_s = plan.matrix.timeout_s;
+    const ChildLimits limits = run_worker_limits(plan.matrix);
     for (std::size_t index : job.runs) {
         const PlannedRun& run = plan.runs[index];
         const ResolvedConfiguration& configuration = plan.configuration_of(run);
@@ -121,9 +158,10 @@ int run_cell(const CellJob& job, int report_fd) {
                                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_s));
             ChildProcess child = ChildProcess::start(
-                [&inputs](int fd) { return run_in_child(inputs, fd); }, {report_fd});
+                [&inputs](int fd) { return run_in_child(inputs, fd); }, {report_fd}, limits);
             const ChildOutcome outcome = child.wait(deadline);
             rows = rows_from_outcome(run, outcome, timeout_s, status, csv);
+            apply_limit_status(outcome, limits, status, rows, csv, run);
         }
         if (csv.empty()) csv = runs_csv_text(rows);
         write_file_atomically(run_folder::run_result_file(job.output_dir, run.run_id), csv);

@@ -7,6 +7,7 @@
 #include "results/planned_run.hpp"
 #include "results/run_row.hpp"
 #include "results/run_status.hpp"
+#include "runner/child_process.hpp"
 #include "runner/matrix_plan.hpp"
 #include "series/kinematic_series.hpp"
 
@@ -23,6 +24,9 @@ struct CellJob {
     const KinematicSeries& truth;
     std::filesystem::path output_dir;
 };
+
+// The limits of one run's worker process: the matrix's limits.memory_mib and cpu_time_s.
+ChildLimits run_worker_limits(const Matrix& matrix);
 
 // The body of the cell's worker process; returns its exit status. Never throws for a
 // failing plugin: every run gets a result file.

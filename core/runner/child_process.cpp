@@ -1,18 +1,76 @@
 #include "runner/child_process.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <exception>
+#include <fstream>
+#include <string>
 #include <system_error>
+#include <thread>
 
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace estbench {
+
+namespace {
+
+// VmSize and VmRSS of this process from /proc/self/status, in bytes (0 when unknown).
+void own_memory(std::uint64_t& virtual_bytes, std::uint64_t& resident_bytes) {
+    virtual_bytes = resident_bytes = 0;
+    std::ifstream in("/proc/self/status");
+    std::string key;
+    std::uint64_t kib = 0;
+    std::string unit;
+    while (in >> key) {
+        if (key == "VmSize:" && in >> kib >> unit) virtual_bytes = kib * 1024;
+        else if (key == "VmRSS:" && in >> kib >> unit) resident_bytes = kib * 1024;
+        else in.ignore(1 << 16, '\n');
+    }
+}
+
+// In the child, before its body: the limits, or a message on the pipe and exit status 72.
+void apply_limits(const ChildLimits& limits, int fd) {
+    if (limits.memory_bytes) {
+        const rlimit limit{*limits.memory_bytes, *limits.memory_bytes};
+        if (::setrlimit(RLIMIT_AS, &limit) != 0) {
+            write_all(fd, std::string("\nchild failed: setrlimit(RLIMIT_AS): ") + std::strerror(errno) + "\n");
+            ::_exit(72);
+        }
+    }
+    if (limits.cpu_time_s) {
+        const auto soft = static_cast<rlim_t>(std::max(1.0, std::ceil(*limits.cpu_time_s)));
+        const rlimit limit{soft, soft + 1};
+        if (::setrlimit(RLIMIT_CPU, &limit) != 0) {
+            write_all(fd, std::string("\nchild failed: setrlimit(RLIMIT_CPU): ") + std::strerror(errno) + "\n");
+            ::_exit(72);
+        }
+    }
+}
+
+}  // namespace
+
+bool ChildOutcome::reached_memory_limit(const ChildLimits& limits) const {
+    if (!limits.memory_bytes || kind == Kind::timed_out) return false;
+    if (*limits.memory_bytes <= start_virtual_bytes) return true;  // no room at all
+    const double room = static_cast<double>(*limits.memory_bytes - start_virtual_bytes);
+    const double growth = max_resident_bytes > start_resident_bytes
+                              ? static_cast<double>(max_resident_bytes - start_resident_bytes)
+                              : 0.0;
+    return growth >= 0.75 * room;
+}
+
+bool ChildOutcome::exceeded_cpu_time(const ChildLimits& limits) const {
+    if (!limits.cpu_time_s || kind != Kind::signaled) return false;
+    return signal == SIGXCPU || (signal == SIGKILL && cpu_time_s >= *limits.cpu_time_s);
+}
 
 std::string ChildOutcome::describe() const {
     switch (kind) {
@@ -43,11 +101,14 @@ bool write_all(int fd, const std::string& text) {
 }
 
 ChildProcess ChildProcess::start(const std::function<int(int fd)>& body,
-                                 const std::vector<int>& close_in_child) {
+                                 const std::vector<int>& close_in_child,
+                                 const ChildLimits& limits) {
     int ends[2];
     if (::pipe2(ends, O_CLOEXEC) != 0)
         throw std::system_error(errno, std::generic_category(), "pipe");
     const pid_t parent = ::getpid();
+    std::uint64_t start_virtual = 0, start_resident = 0;
+    if (limits.memory_bytes) own_memory(start_virtual, start_resident);
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int saved = errno;
@@ -60,6 +121,8 @@ ChildProcess ChildProcess::start(const std::function<int(int fd)>& body,
         // the parent's atexit handlers or static destructors.
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(71);  // the parent died before prctl
+        // A process group of its own: whatever the body forks is killed with it at the end.
+        ::setpgid(0, 0);
         // Ctrl-C reaches the whole process group: only the runner should act on it (its death
         // then kills every worker), so that no run is recorded as killed by SIGINT.
         ::signal(SIGINT, SIG_IGN);
@@ -67,6 +130,7 @@ ChildProcess ChildProcess::start(const std::function<int(int fd)>& body,
         ::signal(SIGHUP, SIG_IGN);
         ::close(ends[0]);
         for (int fd : close_in_child) ::close(fd);
+        apply_limits(limits, ends[1]);
         int code = 70;
         try {
             code = body(ends[1]);
@@ -78,9 +142,13 @@ ChildProcess ChildProcess::start(const std::function<int(int fd)>& body,
         ::close(ends[1]);
         ::_exit(code);
     }
+    ::setpgid(pid, pid);  // also here, so that the group exists before we might signal it
     ::close(ends[1]);
     ::fcntl(ends[0], F_SETFL, ::fcntl(ends[0], F_GETFL) | O_NONBLOCK);
-    return ChildProcess(pid, ends[0]);
+    ChildProcess child(pid, ends[0]);
+    child.start_virtual_bytes_ = start_virtual;
+    child.start_resident_bytes_ = start_resident;
+    return child;
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept { *this = std::move(other); }
@@ -97,6 +165,8 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
         output_ = std::move(other.output_);
         lines_taken_ = other.lines_taken_;
         killed_ = other.killed_;
+        start_virtual_bytes_ = other.start_virtual_bytes_;
+        start_resident_bytes_ = other.start_resident_bytes_;
         other.pid_ = -1;
         other.fd_ = -1;
     }
@@ -153,10 +223,20 @@ void ChildProcess::kill_now() {
     }
 }
 
+bool ChildProcess::has_exited() const {
+    if (pid_ <= 0) return true;
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) != 0)
+        return errno == ECHILD;
+    return info.si_pid == pid_;
+}
+
 ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_point> deadline) {
     bool timed_out = false;
-    while (read_available()) {
-        int wait_ms = -1;
+    while (true) {
+        const bool open = read_available();
+        if (has_exited()) break;
+        int wait_ms = open ? 100 : 5;  // an exit is polled: the pipe may stay open after it
         if (deadline) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
                 *deadline - std::chrono::steady_clock::now());
@@ -164,13 +244,18 @@ ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_po
                 timed_out = true;
                 break;
             }
-            wait_ms = static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30));
+            wait_ms = static_cast<int>(std::min<long long>(left.count() + 1, wait_ms));
         }
-        pollfd p{fd_, POLLIN, 0};
-        const int ready = ::poll(&p, 1, wait_ms);
-        if (ready < 0 && errno != EINTR) break;
+        if (open) {
+            pollfd p{fd_, POLLIN, 0};
+            const int ready = ::poll(&p, 1, wait_ms);
+            if (ready < 0 && errno != EINTR) break;
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
+        }
     }
     if (timed_out) kill_now();
+    read_available();  // what the child wrote before it exited
     return finish(timed_out);
 }
 
@@ -180,13 +265,25 @@ ChildOutcome ChildProcess::finish(bool timed_out) {
     ChildOutcome outcome;
     outcome.output = output_;
     if (pid_ <= 0) return outcome;
+    // Wait for the child's exit without reaping it, then kill its process group (what a plugin
+    // forked) while the child's pid, the group's id, cannot be reused; then reap.
+    siginfo_t info{};
+    while (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOWAIT) != 0 && errno == EINTR) {
+    }
+    ::kill(-pid_, SIGKILL);
     int status = 0;
+    rusage usage{};
     pid_t done;
     do {
-        done = ::waitpid(pid_, &status, 0);
+        done = ::wait4(pid_, &status, 0, &usage);
     } while (done < 0 && errno == EINTR);
     pid_ = -1;
     close_pipe();
+    outcome.max_resident_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // KiB
+    outcome.cpu_time_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    outcome.start_virtual_bytes = start_virtual_bytes_;
+    outcome.start_resident_bytes = start_resident_bytes_;
     if (timed_out) {
         outcome.kind = ChildOutcome::Kind::timed_out;
         outcome.signal = SIGKILL;

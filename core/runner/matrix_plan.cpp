@@ -29,13 +29,6 @@ std::vector<Scenario> load_scenarios(const Matrix& matrix) {
     return scenarios;
 }
 
-std::string written_params(const EstimatorConfiguration& configuration) {
-    std::string text;
-    for (const auto& [name, value] : configuration.settings)
-        text += (text.empty() ? "" : ";") + name + "=" + number_text(value);
-    return text;
-}
-
 ResolvedConfiguration resolve(const EstimatorConfiguration& configuration,
                               const PluginCatalog& catalog,
                               const std::vector<std::filesystem::path>& folders) {
@@ -45,13 +38,12 @@ ResolvedConfiguration resolve(const EstimatorConfiguration& configuration,
     if (!resolved.library) {
         std::string searched;
         for (const auto& f : folders) searched += (searched.empty() ? "" : ", ") + f.string();
-        resolved.params = written_params(configuration);
-        resolved.load_error = "no plugin with id '" + configuration.plugin_id + "' was found (found: " +
-                              catalog.id_list() + "; searched: " + searched + ")";
+        std::string message = configuration.where + ": " + catalog.why_missing(configuration.plugin_id) +
+                              "; searched: " + searched;
         if (!catalog.refused().empty())
-            resolved.load_error += "; " + std::to_string(catalog.refused().size()) +
-                                   " plugin files were refused: `estbench plugins` says why";
-        return resolved;
+            message += "; " + std::to_string(catalog.refused().size()) +
+                       " plugin files were refused: `estbench plugins` says why";
+        throw MatrixError(message);
     }
     const PluginInfo& info = resolved.library->info();
     std::map<std::string, double> settings(configuration.settings.begin(), configuration.settings.end());
@@ -61,6 +53,7 @@ ResolvedConfiguration resolve(const EstimatorConfiguration& configuration,
         throw MatrixError(configuration.where + ": " + e.what());
     }
     resolved.plugin_version = info.version;
+    resolved.plugin_sha256 = info.sha256;
     resolved.params = format_parameters(info, resolved.parameter_values);
     resolved.causal = info.is_causal;
     return resolved;
@@ -150,7 +143,8 @@ MatrixPlan make_plan(const Matrix& matrix, const PluginCatalog& catalog,
             run.seed = seed;
             run.joint_count = scenario.robot.joint_count();
             run.keep_estimates = keep;
-            RunIdentity identity{run.estimator, run.plugin_version, run.params, scenario.name,
+            RunIdentity identity{run.estimator, run.plugin_version, configuration.plugin_sha256,
+                                 run.params, scenario.name,
                                  scenario.content_hash, matrix.truth_rate_hz, rate,
                                  sensor_texts[cell.sensor], seed, matrix.scoring};
             run.run_id = run_id(identity);

@@ -19,6 +19,7 @@ struct ResolvedConfiguration {
     std::shared_ptr<const PluginLibrary> library;  // null when the plugin was not found
     std::string plugin_id;
     std::string plugin_version;          // "" when not found
+    std::string plugin_sha256;           // of the library file
     std::vector<double> parameter_values;  // the plugin's declared order, defaults filled in
     std::string params;                  // canonical text (format_parameters)
     bool causal = true;
@@ -41,8 +42,8 @@ struct MatrixPlan {
 
 // Loads the scenarios, resolves every configuration's parameters (unknown names and values
 // out of range are errors naming the matrix entry), checks names and keep filters, and lists
-// the runs with their ids. A plugin that is not found is not an error here: its runs are
-// planned and will be recorded as failed_to_load. Throws MatrixError.
+// the runs with their ids. A plugin id that no loaded library gives is an error here, before
+// any run, naming the ids found (or the libraries in conflict). Throws MatrixError.
 MatrixPlan make_plan(const Matrix& matrix, const PluginCatalog& catalog,
                      const std::vector<std::filesystem::path>& searched_folders);
 

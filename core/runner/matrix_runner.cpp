@@ -362,11 +362,13 @@ Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& pl
     for (const ResolvedConfiguration& c : plan.configurations) {
         if (!c.library || !seen.insert(c.plugin_id).second) continue;
         const PluginInfo& info = c.library->info();
-        std::string hash;
-        try {
-            hash = sha256_file_hex(info.file);
-        } catch (const HashError& e) {
-            hash = std::string("unknown: ") + e.what();
+        std::string hash = info.sha256;  // from the scan: the bytes that were loaded
+        if (hash.empty()) {
+            try {
+                hash = sha256_file_hex(info.file);
+            } catch (const HashError& e) {
+                hash = std::string("unknown: ") + e.what();
+            }
         }
         p.plugins.push_back({info.id, info.version, info.file.string(), hash});
     }
@@ -383,17 +385,22 @@ Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& pl
 MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const BuildAndHost facts = build_and_host();
-    const Matrix matrix = load_matrix(options.matrix_file);
+    Matrix matrix = load_matrix(options.matrix_file);
+    if (options.memory_limit_mib) matrix.memory_limit_mib = *options.memory_limit_mib;
+    if (options.cpu_time_limit_s) matrix.cpu_time_limit_s = *options.cpu_time_limit_s;
     const auto folders = plugin_search_path(options.plugin_folders);
-    const PluginCatalog catalog = PluginCatalog::discover(folders);
+    const PluginCatalog catalog = PluginCatalog::discover(folders, options.catalog);
     for (const auto& refused : catalog.refused())
-        spdlog::debug("plugin file refused: {}: {}", refused.file.string(), refused.reason);
+        spdlog::warn("plugin file refused: {}: {}", refused.file.string(), refused.reason);
     const MatrixPlan plan = make_plan(matrix, catalog, folders);
 
     MatrixRunSummary summary;
-    summary.output_dir = options.output_dir.empty() ? fs::path("results") / matrix.name : options.output_dir;
+    // Absolute before any plugin runs: a plugin that calls chdir() cannot move the results.
+    summary.output_dir = fs::absolute(options.output_dir.empty() ? fs::path("results") / matrix.name
+                                                                 : options.output_dir);
     const fs::path& dir = summary.output_dir;
-    const fs::path cache_dir = options.cache_dir.empty() ? run_folder::default_cache_dir(dir) : options.cache_dir;
+    const fs::path cache_dir = fs::absolute(options.cache_dir.empty() ? run_folder::default_cache_dir(dir)
+                                                                      : options.cache_dir);
     const std::size_t jobs = options.jobs > 0 ? options.jobs
                                               : std::max<std::size_t>(1, std::thread::hardware_concurrency());
     if (options.truth_only) {

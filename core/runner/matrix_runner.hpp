@@ -6,10 +6,12 @@
 #pragma once
 
 #include "matrix/shard.hpp"
+#include "plugin_host/plugin_catalog.hpp"
 #include "runner/aggregation.hpp"
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +31,10 @@ struct MatrixRunOptions {
     Shard shard;                       // 1/1: the whole matrix
     bool resume = false;               // finish a run folder that already holds a run
     std::vector<std::filesystem::path> plugin_folders;  // searched first
+    CatalogOptions catalog;            // scan limit and --plugin ID=PATH choices
+    // Override the matrix's limits.memory_mib and limits.cpu_time_s (--memory-limit, --cpu-limit).
+    std::optional<double> memory_limit_mib;
+    std::optional<double> cpu_time_limit_s;
     std::filesystem::path cache_dir;   // truth cache; empty: <output_dir>/cache
     std::string command_line;          // for provenance.json
     bool progress_bar = false;         // draw a bar (stderr is a terminal) instead of log lines

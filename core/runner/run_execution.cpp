@@ -7,6 +7,9 @@
 #include "scoring/cpu_cost.hpp"
 #include "scoring/scores.hpp"
 
+#include <cmath>
+#include <utility>
+
 namespace estbench {
 
 std::vector<RunRow> failure_rows(const PlannedRun& run, RunStatus status, const std::string& message) {
@@ -71,6 +74,22 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
         return failure_rows(run, RunStatus::error,
                             "scoring returned " + std::to_string(scores.size()) + " joints, expected " +
                                 std::to_string(run.joint_count));
+
+    // Bounded estimates keep every error metric finite, except a NEES over a variance so small
+    // that error^2 / variance overflows: that is the plugin's output too.
+    for (std::size_t j = 0; j < scores.size(); ++j) {
+        const JointScore& s = scores[j];
+        const std::pair<const char*, double> metrics[] = {
+            {"vel_rmse", s.vel_rmse},       {"acc_rmse", s.acc_rmse},   {"vel_max_abs", s.vel_max_abs},
+            {"acc_max_abs", s.acc_max_abs}, {"vel_jitter", s.vel_jitter}, {"acc_jitter", s.acc_jitter},
+            {"vel_nees", s.vel_nees},       {"acc_nees", s.acc_nees}};
+        for (const auto& [name, value] : metrics)
+            if (std::isinf(value))
+                return failure_rows(run, RunStatus::invalid_output,
+                                    "plugin '" + run.estimator + "': metric " + name + " of joint " +
+                                        std::to_string(j + 1) + " overflows (" +
+                                        (value > 0 ? "inf" : "-inf") + ") on its estimates");
+    }
 
     const CpuCostSummary cost = summarize_cpu_cost(
         std::span<const std::int64_t>(estimation.update_time_ns), setup.joint_count);

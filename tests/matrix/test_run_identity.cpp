@@ -42,6 +42,8 @@ TEST(RunIdentity, EveryFieldChangesTheId) {
     };
     EXPECT_TRUE(changed([](RunIdentity& i) { i.estimator = "foaw_endfit"; }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.plugin_version = "1.0.1"; }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.plugin_sha256 = std::string(64, 'c'); }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.plugin_sha256 = std::string(64, 'd'); }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.params = "q=0.1;continuous=0"; }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.scenario = "chirp"; }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.scenario_hash = std::string(64, 'b'); }));

@@ -13,3 +13,4 @@ endforeach()
 file(WRITE ${ESTBENCH_TEST_PLUGIN_DIR}/not_a_library.so
      "This is a text file named like a plugin. It is not an ELF shared library, so dlopen\n"
      "must refuse it and the host must list it as refused with the loader's reason.\n")
+add_subdirectory(hostile)
