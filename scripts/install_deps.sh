@@ -16,6 +16,7 @@ packages=(
   libssl-dev              # SHA-256 (OpenSSL libcrypto): run ids, file hashes, truth cache keys
   libgtest-dev            # tests
   libbenchmark-dev        # CPU cost benchmarks
+  clang-14 libfuzzer-14-dev  # fuzz/: libFuzzer targets with ASan + UBSan (scripts/fuzz.sh)
   python3 python3-matplotlib python3-numpy  # figures and report
 )
 

@@ -73,7 +73,12 @@ std::shared_ptr<const PluginLibrary> find_plugin(const PluginCatalog& catalog,
                                                  const std::string& id,
                                                  const std::vector<std::filesystem::path>& folders) {
     if (auto plugin = catalog.find(id)) return plugin;
-    std::string message = "unknown plugin '" + id + "': " + catalog.why_missing(id) + " (searched:";
+    if (catalog.conflicts().count(id)) throw BadInput(catalog.why_missing(id));
+    std::string message = "unknown plugin '" + id + "'; known plugins: " + catalog.id_list();
+    for (const auto& refused : catalog.refused())
+        if (refused.file.stem() == id)
+            message += "; " + refused.file.string() + " was refused: " + refused.reason;
+    message += " (searched:";
     for (const auto& folder : folders) message += " " + folder.string();
     throw BadInput(message + ")");
 }

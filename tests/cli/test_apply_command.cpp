@@ -179,7 +179,7 @@ TEST(ApplyCommand, AOneSampleLogNeedsAnExplicitPeriod) {
     const auto log = dir.write("log.csv", "t,q1\n0,1\n");
     const std::string base = "apply finite_difference -i " + q(log) + " -o " + q(dir / "est.csv");
     const CliResult without = run_cli(dir, base);
-    EXPECT_EQ(without.exit_code, 1);
+    EXPECT_EQ(without.exit_code, 2);
     EXPECT_NE(without.output.find("a log of one sample has no time step; pass --period S"),
               std::string::npos)
         << without.output;
@@ -192,6 +192,7 @@ struct ErrorCase {
     const char* name;
     std::string arguments;  // after "apply"; LOG and OUT are replaced
     std::string words;      // expected in the output
+    int exit_code = 2;      // 2 bad input, 3 plugin failure, 1 anything else
 };
 
 TEST(ApplyCommand, EachUserErrorGivesAClearMessageANonZeroExitAndNoOutputFile) {
@@ -231,17 +232,17 @@ TEST(ApplyCommand, EachUserErrorGivesAClearMessageANonZeroExitAndNoOutputFile) {
          "is the input log; choose another -o"},
         {"constructor throws", "constructor_throws" + io + tp,
          "plugin 'constructor_throws' failed to create an estimator: constructor_throws: "
-         "deliberate failure in the constructor"},
+         "deliberate failure in the constructor", 3},
         {"update throws", "update_throws" + io + tp,
          "plugin 'update_throws' failed at t = 1 s: update_throws: deliberate failure on the "
-         "third sample; nothing written to"},
+         "third sample; nothing written to", 3},
         {"output folder missing", "finite_difference -i " + q(good) + " -o " +
                                       q(dir / "missing" / "est.csv"),
-         "cannot write '"},
+         "cannot write '", 1},
     };
     for (const ErrorCase& c : cases) {
         const CliResult r = run_cli(dir, "apply " + c.arguments);
-        EXPECT_EQ(r.exit_code, 1) << c.name << "\n" << r.output;
+        EXPECT_EQ(r.exit_code, c.exit_code) << c.name << "\n" << r.output;
         EXPECT_NE(r.output.find(c.words), std::string::npos) << c.name << "\n" << r.output;
         EXPECT_FALSE(std::filesystem::exists(out)) << c.name;
     }
@@ -252,7 +253,7 @@ TEST(ApplyCommand, AnUnknownPluginListsTheKnownIdsAndTheFoldersSearched) {
     const auto log = dir.write("log.csv", "t,q1\n0,1\n1,2\n");
     const CliResult r = run_cli(dir, "apply no_such_estimator --plugin-dir '" + kTestPlugins +
                                          "' -i " + q(log) + " -o " + q(dir / "est.csv"));
-    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.exit_code, 2);
     const auto known = r.output.find("known plugins: ");
     ASSERT_NE(known, std::string::npos) << r.output;
     const std::string list = r.output.substr(known, r.output.find(" (searched:") - known);
@@ -267,7 +268,7 @@ TEST(ApplyCommand, AFailedRunLeavesAnExistingOutputFileUntouched) {
     const auto out = dir.write("est.csv", "previous results\n");
     const CliResult r = run_cli(dir, "apply update_throws --plugin-dir '" + kTestPlugins +
                                          "' -i " + q(log) + " -o " + q(out));
-    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_EQ(read_text(out), "previous results\n");
 }
 

@@ -69,17 +69,55 @@ TEST(PluginCatalog, ListsGoodTestPluginsAndRefusesEachBadOneWithItsReason) {
     expect_refused("not_a_library.so", "invalid ELF header");
 }
 
-TEST(PluginCatalog, RefusesASecondLibraryWithTheSameIdAndNamesTheFirst) {
+TEST(PluginCatalog, TwoLibrariesWithOneIdAreAConflictNamingBothAndNeitherIsLoaded) {
     ScratchDir dir;
     std::filesystem::copy_file(kPlugins / "finite_difference.so", dir / "a.so");
     std::filesystem::copy_file(kPlugins / "finite_difference.so", dir / "b.so");
     const PluginCatalog catalog = PluginCatalog::discover({dir.path()});
-    ASSERT_EQ(catalog.plugins().size(), 1u);
-    EXPECT_EQ(catalog.plugins()[0]->info().file, dir / "a.so");  // sorted order: a before b
-    const auto reason = refusal_of(catalog, "b.so");
+    EXPECT_TRUE(catalog.plugins().empty());
+    EXPECT_FALSE(catalog.find("finite_difference"));
+    for (const char* file : {"a.so", "b.so"}) {
+        const auto reason = refusal_of(catalog, file);
+        ASSERT_TRUE(reason) << file;
+        EXPECT_NE(reason->find("duplicate id 'finite_difference'"), std::string::npos) << *reason;
+        EXPECT_NE(reason->find((dir / "a.so").string()), std::string::npos) << *reason;
+        EXPECT_NE(reason->find((dir / "b.so").string()), std::string::npos) << *reason;
+        EXPECT_NE(reason->find("--plugin finite_difference=PATH"), std::string::npos) << *reason;
+    }
+    const std::string why = catalog.why_missing("finite_difference");
+    EXPECT_NE(why.find("is given by 2 libraries: " + (dir / "a.so").string() + ", " +
+                       (dir / "b.so").string()),
+              std::string::npos)
+        << why;
+    EXPECT_EQ(catalog.conflicts().at("finite_difference").size(), 2u);
+    EXPECT_FALSE(is_loaded(dir / "a.so"));
+    EXPECT_FALSE(is_loaded(dir / "b.so"));
+}
+
+TEST(PluginCatalog, AChoiceResolvesAConflictAndTheOtherFileIsListedAsNotUsed) {
+    ScratchDir dir;
+    std::filesystem::copy_file(kPlugins / "finite_difference.so", dir / "a.so");
+    std::filesystem::copy_file(kPlugins / "finite_difference.so", dir / "b.so");
+    CatalogOptions options;
+    options.chosen["finite_difference"] = dir / "b.so";
+    const PluginCatalog catalog = PluginCatalog::discover({dir.path()}, options);
+    ASSERT_TRUE(catalog.find("finite_difference"));
+    EXPECT_EQ(catalog.find("finite_difference")->info().file, dir / "b.so");
+    EXPECT_EQ(catalog.find("finite_difference")->info().sha256.size(), 64u);
+    const auto reason = refusal_of(catalog, "a.so");
     ASSERT_TRUE(reason);
-    EXPECT_NE(reason->find("duplicate id 'finite_difference'"), std::string::npos) << *reason;
-    EXPECT_NE(reason->find((dir / "a.so").string()), std::string::npos) << *reason;
+    EXPECT_NE(reason->find("not used"), std::string::npos) << *reason;
+}
+
+TEST(PluginCatalog, AnImpossibleChoiceIsAnError) {
+    CatalogOptions wrong_id;
+    wrong_id.chosen["kalman"] = kPlugins / "finite_difference.so";
+    EXPECT_THROW(PluginCatalog::discover({kPlugins}, wrong_id), PluginChoiceError);
+    CatalogOptions missing;
+    missing.chosen["kalman"] = "/nonexistent/kalman.so";
+    EXPECT_THROW(PluginCatalog::discover({kPlugins}, missing), PluginChoiceError);
+    EXPECT_THROW(parse_plugin_choice("kalman"), PluginChoiceError);
+    EXPECT_EQ(parse_plugin_choice("kalman=/x/k.so").second, "/x/k.so");
 }
 
 TEST(PluginCatalog, TheSameFolderTwiceIsNotADuplicateAndMissingFoldersAreSkipped) {
@@ -89,12 +127,29 @@ TEST(PluginCatalog, TheSameFolderTwiceIsNotADuplicateAndMissingFoldersAreSkipped
     EXPECT_FALSE(refusal_of(catalog, "finite_difference.so"));
 }
 
-TEST(PluginCatalog, FirstFolderWinsForAnId) {
+TEST(PluginCatalog, AUserLibraryWithAShippedIdDoesNotReplaceItSilently) {
     ScratchDir dir;
     std::filesystem::copy_file(kPlugins / "finite_difference.so", dir / "finite_difference.so");
     const PluginCatalog catalog = PluginCatalog::discover({dir.path(), kPlugins});
-    ASSERT_TRUE(catalog.find("finite_difference"));
-    EXPECT_EQ(catalog.find("finite_difference")->info().file, dir / "finite_difference.so");
+    EXPECT_FALSE(catalog.find("finite_difference"));
+    EXPECT_TRUE(catalog.conflicts().count("finite_difference"));
+    CatalogOptions options;
+    options.chosen["finite_difference"] = dir / "finite_difference.so";
+    const PluginCatalog chosen = PluginCatalog::discover({dir.path(), kPlugins}, options);
+    ASSERT_TRUE(chosen.find("finite_difference"));
+    EXPECT_EQ(chosen.find("finite_difference")->info().file, dir / "finite_difference.so");
+}
+
+TEST(PluginCatalog, ALibraryThatCrashesAtLoadIsRefusedAndNeverLoadedHere) {
+    const std::filesystem::path hostile = ESTBENCH_HOSTILE_PLUGIN_DIR;
+    const PluginCatalog catalog =
+        PluginCatalog::discover({hostile / "load_crash", hostile / "load_exit", hostile / "unload_crash", kPlugins});
+    EXPECT_TRUE(catalog.find("finite_difference"));
+    EXPECT_TRUE(catalog.find("kalman"));
+    for (const char* file : {"load_crash.so", "load_exit.so", "unload_crash.so"}) {
+        EXPECT_TRUE(refusal_of(catalog, file)) << file;
+        EXPECT_FALSE(is_loaded(hostile / std::filesystem::path(file).stem() / file)) << file;
+    }
 }
 
 TEST(PluginCatalog, SearchPathIsCommandLineThenEnvironmentThenBuiltIn) {

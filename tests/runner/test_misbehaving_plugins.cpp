@@ -1,5 +1,5 @@
-// A matrix with plugins that crash (SIGSEGV, SIGABRT), hang, throw, return NaN or do not
-// exist: the run completes, each gets its status and message, and the good plugins' results
+// A matrix with plugins that crash (SIGSEGV, SIGABRT), hang, throw or return NaN: the run
+// completes, each gets its status and message, and the good plugins' results
 // are exactly those of a matrix without the bad ones.
 #include "cli_run.hpp"
 #include "results/run_folder_reader.hpp"
@@ -22,7 +22,7 @@ TEST(MisbehavingPlugins, EveryFailureIsAStatusAndEveryGoodResultIsThere) {
     ASSERT_EQ(run.exit_status, 0) << run.output;
 
     const std::vector<RunRow> rows = read_run_rows(out / "runs.csv");
-    ASSERT_EQ(rows.size(), 8u * 2u * 6u);  // 8 configurations x 2 seeds x 6 joints
+    ASSERT_EQ(rows.size(), 7u * 2u * 6u);  // 7 configurations x 2 seeds x 6 joints
     std::map<std::string, std::vector<const RunRow*>> by_config;
     for (const RunRow& row : rows) by_config[row.estimator + " " + row.params].push_back(&row);
     auto expect_all = [&](const std::string& config, RunStatus status, const std::string& words) {
@@ -38,7 +38,6 @@ TEST(MisbehavingPlugins, EveryFailureIsAStatusAndEveryGoodResultIsThere) {
     expect_all("hangs ", RunStatus::timeout, "limits.timeout_s = 1.5 s");
     expect_all("update_throws ", RunStatus::error, "deliberate failure on the third sample");
     expect_all("nan_output ", RunStatus::invalid_output, "velocity of joint 1 is nan");
-    expect_all("no_such_plugin ", RunStatus::failed_to_load, "no plugin with id 'no_such_plugin'");
     for (const char* good : {"finite_difference ", "kalman "}) {
         bool found = false;
         for (const auto& [config, config_rows] : by_config) {

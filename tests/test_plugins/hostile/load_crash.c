@@ -4,7 +4,7 @@
 #include "hostile_common.h"
 
 __attribute__((constructor)) static void crash_on_load(void) {
-    volatile int* nowhere = NULL;
+    volatile int* volatile nowhere = NULL;  /* a volatile pointer: the compiler cannot drop the store */
     *nowhere = 1;
 }
 

@@ -22,7 +22,7 @@ static void run_away(void) {
         const size_t block_bytes = (size_t)16 << 20;
         char* block = (char*)malloc(block_bytes);
         if (block == NULL) {
-            volatile char* nowhere = NULL;
+            volatile char* volatile nowhere = NULL;
             *nowhere = 1;
         }
         memset(block, 1, block_bytes);  /* touched: resident, not only reserved */
@@ -40,7 +40,7 @@ static estbench_status update_misbehaving(void* instance, const estbench_sample*
     if (++self->samples_seen != (uint64_t)self->parameter[1]) return ESTBENCH_STATUS_OK;
     switch (mode) {
         case 1: {
-            volatile int* nowhere = NULL;
+            volatile int* volatile nowhere = NULL;  /* a volatile pointer: the compiler cannot drop the store */
             *nowhere = 1;
             break;
         }

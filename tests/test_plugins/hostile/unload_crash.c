@@ -3,7 +3,7 @@
 #include "hostile_common.h"
 
 __attribute__((destructor)) static void crash_on_unload(void) {
-    volatile int* nowhere = NULL;
+    volatile int* volatile nowhere = NULL;  /* a volatile pointer: the compiler cannot drop the store */
     *nowhere = 1;
 }
 

@@ -1,0 +1,1 @@
+noise: {kind: gaussian, sigma_rad: 0.001}

@@ -1,0 +1,3 @@
+noise:
+  bound_rad: 0.026
+  kind: uniform
