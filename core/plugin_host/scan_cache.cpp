@@ -97,12 +97,14 @@ std::optional<ScanResult> load_cached_scan(const fs::path& cache_dir, const Libr
     }
     if (passed_line != "passed\t0" || reason_line.rfind("reason\t", 0) != 0) return std::nullopt;
     // A refusal by time limit holds only for a limit no longer than the one it was given.
-    if (timeout_line.rfind("timed_out_after_s\t", 0) == 0) {
+    if (timeout_line == "timed_out_after_s\tnone") {
+        // refused for another reason: holds whatever the limit
+    } else if (timeout_line.rfind("timed_out_after_s\t", 0) == 0) {
         double limit = 0.0;
         const std::string value = timeout_line.substr(18);
         const auto parsed = std::from_chars(value.data(), value.data() + value.size(), limit);
         if (parsed.ec != std::errc() || timeout_s > limit) return std::nullopt;
-    } else if (timeout_line != "timed_out_after_s\tnone") {
+    } else {
         return std::nullopt;
     }
     result.reason = reason_line.substr(7) + " (cached scan result)";

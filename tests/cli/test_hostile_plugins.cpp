@@ -189,25 +189,28 @@ TEST(HostilePlugins, ApplyWithALoadTimeMisbehaverBesideGivesTheSameEstimates) {
     }
     // A duplicate of the id asked for: an error naming both files, exit 2, unless chosen.
     const std::string shipped = (kPlugins / "kalman.so").string();
-    const Result dup = estbench(dir, "apply kalman" + dir_of("fake_kalman") + " -i log.csv -o k.csv");
+    const std::string kalman_io = " --noise-bound 0.01 -i log.csv -o ";
+    const Result dup = estbench(dir, "apply kalman" + dir_of("fake_kalman") + kalman_io + "k.csv");
     EXPECT_EQ(dup.exit_code, 2) << dup.err;
     EXPECT_TRUE(contains(dup.err, "plugin id 'kalman' is given by 2 libraries: " +
                                       (kHostile / "fake_kalman" / "fake_kalman.so").string() + ", " + shipped))
         << dup.err;
     const Result chosen =
-        estbench(dir, "apply kalman" + dir_of("fake_kalman") + " --plugin kalman=" + shipped + " -i log.csv -o k.csv");
+        estbench(dir, "apply kalman" + dir_of("fake_kalman") + " --plugin kalman=" + shipped + kalman_io + "k.csv");
     EXPECT_EQ(chosen.exit_code, 0) << chosen.err;
-    const Result alone = estbench(dir, "apply kalman -i log.csv -o k_alone.csv");
+    const Result alone = estbench(dir, "apply kalman" + kalman_io + "k_alone.csv");
+    ASSERT_EQ(alone.exit_code, 0) << alone.err;
     EXPECT_EQ(read_text(dir / "k.csv"), read_text(dir / "k_alone.csv"));
 }
 
 // ---- run --------------------------------------------------------------------------------
 
-std::string matrix_text(const std::string& name, const std::string& estimators) {
+std::string matrix_text(const std::string& name, const std::string& estimators,
+                        const std::string& limits = "  timeout_s: 3\n  memory_mib: 1024\n") {
     return "name: " + name + "\nscenarios: [" + (kFixtures / "short_toy.yaml").string() +
            "]\nrates_hz: [50]\ntruth_rate_hz: 1000\nsensors:\n  uniform:\n"
            "    noise: {kind: uniform, bound_rad: 0.01}\nseeds: [1]\nestimators:\n" + estimators +
-           "limits:\n  timeout_s: 3\n  memory_mib: 1024\nkeep: none\n";
+           "limits:\n" + limits + "keep: none\n";
 }
 
 const char* kGood = "  - plugin: finite_difference\n  - plugin: kalman\n";
@@ -216,6 +219,7 @@ TEST(HostilePlugins, RunRecordsEveryMisbehaviourAndTheGoodResultsAreUnchanged) {
     ScratchDir dir;
     std::string bad;
     for (int mode = 1; mode <= 8; ++mode)
+        if (mode != 5)  // the runaway allocation has a test of its own (a longer time limit)
         bad += "  - plugin: misbehaves\n    parameters: {mode: " + std::to_string(mode) + "}\n";
     bad += "  - plugin: throws_across_abi\n  - plugin: null_instance\n  - plugin: unterminated_error\n";
     std::string dirs;
@@ -242,7 +246,6 @@ TEST(HostilePlugins, RunRecordsEveryMisbehaviourAndTheGoodResultsAreUnchanged) {
         {"misbehaves mode=2;at_sample=6", "crashed", "killed by signal 6"},
         {"misbehaves mode=3;at_sample=6", "timeout", "limits.timeout_s = 3 s"},
         {"misbehaves mode=4;at_sample=6", "crashed", "exited with status 0 before it sent a result"},
-        {"misbehaves mode=5;at_sample=6", "out_of_memory", "reached limits.memory_mib = 1024 MiB"},
         {"misbehaves mode=6;at_sample=6", "ok", ""},
         {"misbehaves mode=7;at_sample=6", "ok", ""},
         {"misbehaves mode=8;at_sample=6", "invalid_output", "beyond the physical bound 1000000"},
@@ -270,6 +273,28 @@ TEST(HostilePlugins, RunRecordsEveryMisbehaviourAndTheGoodResultsAreUnchanged) {
         return row[estimator] != "estimator" && row[estimator] != "finite_difference" && row[estimator] != "kalman";
     });
     EXPECT_EQ(good_rows, testing::rows_without_timing(dir / "clean" / "runs.csv"));
+}
+
+TEST(HostilePlugins, RunStopsARunawayAllocationAtTheMemoryLimit) {
+    ScratchDir dir;
+    dir.write("runaway.yaml", matrix_text("runaway", "  - plugin: misbehaves\n    parameters: {mode: 5}\n" +
+                                                         std::string(kGood),
+                                          "  timeout_s: 120\n"));
+    // The matrix says nothing of memory: --memory-limit sets it (the default is 8192 MiB).
+    const Result r = estbench(dir, "run runaway.yaml -o out --memory-limit 512" + dir_of("misbehaves"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rows = testing::rows_without_timing(dir / "out" / "runs.csv");
+    const std::size_t estimator = testing::column(rows, "estimator"), status = testing::column(rows, "status"),
+                      message = testing::column(rows, "message");
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i][estimator] != "misbehaves") {
+            EXPECT_EQ(rows[i][status], "ok") << rows[i][estimator];
+            continue;
+        }
+        EXPECT_EQ(rows[i][status], "out_of_memory") << rows[i][message];
+        EXPECT_TRUE(contains(rows[i][message], "reached limits.memory_mib = 512 MiB (peak resident "))
+            << rows[i][message];
+    }
 }
 
 TEST(HostilePlugins, RunFailsBeforeAnyRunForAnUnknownOrDuplicatedId) {
