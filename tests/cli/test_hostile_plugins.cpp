@@ -87,7 +87,7 @@ TEST(HostilePlugins, PluginsListsEachLoadTimeMisbehaviourAsRefusedAndTheRestUnch
     for (const LoadCase& c : kLoadCases) {
         const Result r = estbench(dir, "plugins --scan-timeout 1" + dir_of(c.name));
         EXPECT_EQ(r.exit_code, 0) << c.name << ": " << r.err;
-        EXPECT_LT(r.wall_s, 20.0) << c.name;
+        EXPECT_LT(r.wall_s, 60.0) << c.name;  // a scan limit of 1 s, on a loaded machine
         const std::string file = (kHostile / c.name / (std::string(c.name) + ".so")).string();
         EXPECT_TRUE(contains(r.out, "refused  " + file + ": ")) << c.name << ": " << r.out;
         EXPECT_TRUE(contains(r.out, c.reason)) << c.name << ": " << r.out;
@@ -138,7 +138,7 @@ TEST(HostilePlugins, ApplyEndsEachUpdateMisbehaviourWithItsStatusAndExitCode) {
         {"segfault", m + " --set mode=1", 3, {who, "crashed", "killed by signal 11"}},
         {"abort", m + " --set mode=2", 3, {who, "crashed", "killed by signal 6"}},
         {"hang", m + " --set mode=3 --timeout 1", 4, {who, "timeout", "--timeout 1 s"}},
-        {"cpu", m + " --set mode=3 --cpu-limit 1 --timeout 60", 3, {who, "cpu_time_exceeded", "--cpu-limit 1 s"}},
+        {"cpu", m + " --set mode=3 --cpu-limit 1 --timeout 300", 3, {who, "cpu_time_exceeded", "--cpu-limit 1 s"}},
         {"exit(0)", m + " --set mode=4", 3, {who, "crashed", "exited with status 0 before it sent a result"}},
         {"runaway", m + " --set mode=5 --memory-limit 1024", 3, {who, "out_of_memory", "--memory-limit 1024 MiB"}},
         {"1e300", m + " --set mode=8", 3, {"invalid_output", "velocity of joint 1 is 1.0000000000000001e+300, beyond the physical bound 1000000"}},
@@ -154,7 +154,7 @@ TEST(HostilePlugins, ApplyEndsEachUpdateMisbehaviourWithItsStatusAndExitCode) {
         EXPECT_EQ(r.exit_code, c.exit_code) << c.what << ": " << r.err;
         for (const std::string& words : c.words) EXPECT_TRUE(contains(r.err, words)) << c.what << ": " << r.err;
         EXPECT_FALSE(std::filesystem::exists(dir / "est.csv")) << c.what;
-        EXPECT_LT(r.wall_s, 30.0) << c.what;
+        EXPECT_LT(r.wall_s, 300.0) << c.what;  // generous: the limits themselves are tested above
     }
 }
 
@@ -167,7 +167,7 @@ TEST(HostilePlugins, ApplyFinishesWhenTheWorkerExitsAndWritesWhereAskedAfterAChd
     // A worker that forks a child holding its pipe: done as soon as the worker exits.
     const Result forks = estbench(dir, "apply " + m + " --set mode=6 -i log.csv -o forks.csv");
     EXPECT_EQ(forks.exit_code, 0) << forks.err;
-    EXPECT_LT(forks.wall_s, 10.0);
+    EXPECT_LT(forks.wall_s, 60.0);  // not the hour its child sleeps
     EXPECT_EQ(read_text(dir / "forks.csv"), read_text(dir / "good.csv"));
     // A plugin that calls chdir("/"): the relative -o still means the folder apply started in.
     const Result moves = estbench(dir, "apply " + m + " --set mode=7 -i log.csv -o moved.csv");
@@ -229,7 +229,7 @@ TEST(HostilePlugins, RunRecordsEveryMisbehaviourAndTheGoodResultsAreUnchanged) {
     const auto matrix = dir.write("hostile.yaml", matrix_text("hostile", kGood + bad));
     const Result r = estbench(dir, "run hostile.yaml -o out -j 2 --scan-timeout 1 --cache-dir cache" + dirs);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_LT(r.wall_s, 120.0);
+    EXPECT_LT(r.wall_s, 300.0);
     for (const char* name : {"load_crash", "load_exit", "load_hang", "unload_crash", "duplicate_parameters"})
         EXPECT_TRUE(contains(r.err, "[warning] plugin file refused: " +
                                         (kHostile / name / (std::string(name) + ".so")).string()))

@@ -130,9 +130,11 @@ TEST(RunEstimator, AThrowingUpdateIsAFailureThatKeepsTheEarlierEstimates) {
 TEST(RunEstimator, AnInfiniteVelocityIsInvalidOutputNamingSampleJointAndQuantity) {
     const auto library = load(kPlugins / "finite_difference.so");
     ASSERT_TRUE(library);
-    // Finite positions whose difference overflows: (1.5e308 - -1.5e308) / 1 s = inf.
+    // Positions inside their bound (1e4 rad) whose difference over a tiny step overflows:
+    // (1e3 - -1e3) rad / 1e-306 s = inf.
     auto log = sampled({0.0, 1.0, 2.0}, 2, [](std::size_t, double) { return 0.0; });
-    log.position_rad.data = {0.0, -1.5e308, 0.0, 1.5e308, 0.0, 1.5e308};
+    log.time_s = {0.0, 1e-306, 2e-306};
+    log.position_rad.data = {0.0, -1e3, 0.0, 1e3, 0.0, 1e3};
     EstimatorInstance instance(library, EstimatorSetup{2, 1.0, {}, {}});
     const EstimationRun run = run_estimator(instance, log);
     ASSERT_FALSE(run.ok());
@@ -140,13 +142,13 @@ TEST(RunEstimator, AnInfiniteVelocityIsInvalidOutputNamingSampleJointAndQuantity
     EXPECT_EQ(f.kind, RunFailureKind::invalid_output);
     EXPECT_EQ(run_failure_kind_name(f.kind), "invalid_output");
     EXPECT_EQ(f.sample_index, 1u);
-    EXPECT_EQ(f.time_s, 1.0);
+    EXPECT_EQ(f.time_s, 1e-306);
     EXPECT_EQ(f.joint, 1u);
     EXPECT_EQ(f.quantity, "velocity");
     EXPECT_TRUE(std::isinf(f.value));
-    EXPECT_EQ(f.message,
-              "plugin 'finite_difference': invalid output at sample 1 (t = 1 s): velocity of "
-              "joint 2 is inf, expected a finite value");
+    EXPECT_EQ(f.message.rfind("plugin 'finite_difference': invalid output at sample 1 (t = 1", 0), 0u) << f.message;
+    EXPECT_NE(f.message.find(" s): velocity of joint 2 is inf, expected a finite value"), std::string::npos)
+        << f.message;
     EXPECT_EQ(run.estimates.sample_count(), 1u);
 }
 

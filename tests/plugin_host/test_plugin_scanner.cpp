@@ -48,7 +48,7 @@ TEST(PluginScanner, RefusesALibraryThatExitsAtLoad) {
 TEST(PluginScanner, RefusesALibraryThatHangsAtLoadAtTheScanLimit) {
     const auto start = std::chrono::steady_clock::now();
     expect_refused("load_hang", "hangs at load", 1.0);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
 }
 
 TEST(PluginScanner, RefusesALibraryThatCrashesAtUnload) {

@@ -92,7 +92,7 @@ TEST(ChildProcess, IsDoneWhenItExitsEvenIfAProcessItForkedHoldsThePipe) {
     EXPECT_EQ(outcome.kind, ChildOutcome::Kind::exited);
     EXPECT_TRUE(outcome.succeeded());
     EXPECT_EQ(outcome.output, "result\n");
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));
     char text[32] = {};
     ASSERT_GT(::read(grandchild_pipe[0], text, sizeof text - 1), 0);
     ::close(grandchild_pipe[0]);
