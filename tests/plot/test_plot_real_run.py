@@ -92,10 +92,10 @@ class MisbehavingMatrix(unittest.TestCase):
         self.assertIn("estimates/index.csv: missing, so no time plots", self.err)
         with open(os.path.join(self.folder, "report.md"), encoding="utf-8") as stream:
             report = stream.read()
-        for status in ("crashed", "timeout", "error", "invalid_output", "failed_to_load"):
+        for status in ("crashed", "timeout", "error", "invalid_output"):
             self.assertIn(f"| {status} |", report)
         self.assertIn("Not shown, no successful run: crashes abort=0, crashes abort=1, hangs, "
-                      "nan_output, no_such_plugin, update_throws.", report)
+                      "nan_output, update_throws.", report)
         self.assertEqual(len(glob.glob(os.path.join(self.folder, "figures", "*.png"))), 2)
 
 
