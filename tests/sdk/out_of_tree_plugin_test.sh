@@ -50,7 +50,8 @@ grep -q "^lowpass_difference  1.0.0  ($scratch/drop/lowpass_difference.so)" <<<"
 grep -q -- "--set time_constant_s=0.01 \[s\]" <<<"$listing" || fail "parameter not listed"
 grep -q "^finite_difference .*($prefix/" <<<"$listing" ||
   fail "the installed estbench does not find its installed plugins"
-ESTBENCH_PLUGIN_PATH="$scratch/drop" "$estbench" plugins | grep -q "^lowpass_difference " ||
+env_listing=$(ESTBENCH_PLUGIN_PATH="$scratch/drop" "$estbench" plugins)  # whole: grep -q may close a pipe early
+grep -q "^lowpass_difference " <<<"$env_listing" ||
   fail "ESTBENCH_PLUGIN_PATH does not find the dropped plugin"
 
 echo "== apply it to a ramp"
