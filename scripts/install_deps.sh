@@ -17,6 +17,7 @@ packages=(
   libssl-dev              # SHA-256 (OpenSSL libcrypto): run ids, file hashes, truth cache keys
   libgtest-dev            # tests
   libbenchmark-dev        # CPU cost benchmarks
+  clang-14 libfuzzer-14-dev  # fuzz/: libFuzzer targets with ASan + UBSan (scripts/fuzz.sh)
   python3 python3-matplotlib python3-numpy  # figures and report
   librosbag-dev libsensor-msgs-dev  # ROS 1 bags as `estbench apply` input (rosbag_storage, JointState)
   python3-rosbag python3-sensor-msgs python3-std-msgs  # the ROS bag tests write test bags with them
