@@ -65,7 +65,7 @@ std::vector<HeldOutRun> held_out_runs(const TuningContext& context, const Tuning
                 run.seed = seed;
                 run.joint_count = scenario.robot.joint_count();
                 run.cell = s;  // the scenario index, for the worker
-                run.run_id = run_id({run.estimator, run.plugin_version, run.params, scenario.name,
+                run.run_id = run_id({run.estimator, run.plugin_version, info.sha256, run.params, scenario.name,
                                      scenario.content_hash, matrix.truth_rate_hz, rate, sensor_text,
                                      seed, matrix.scoring});
                 if (auto it = by_id.find(run.run_id); it != by_id.end()) {
