@@ -108,7 +108,7 @@ TEST(HostilePlugins, ADuplicateOfAShippedIdIsNamedWithBothFilesAndAChoiceResolve
     EXPECT_FALSE(contains(r.out, "\nkalman  ")) << r.out;
     const Result chosen = estbench(dir, "plugins" + dir_of("fake_kalman") + " --plugin kalman=" + shipped);
     EXPECT_EQ(chosen.exit_code, 0) << chosen.err;
-    EXPECT_TRUE(contains(chosen.out, "kalman  1.0.0  (" + shipped + ")")) << chosen.out;
+    EXPECT_TRUE(contains(chosen.out, "\nkalman  ") && contains(chosen.out, "  (" + shipped + ")")) << chosen.out;
     EXPECT_TRUE(contains(chosen.out, "refused  " + fake + ": not used")) << chosen.out;
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 namespace estbench {
 namespace {
@@ -117,7 +118,9 @@ TEST(TuningSpec, TheDefaultMatrixTrainsOnSeedsItNeverScores) {
     EXPECT_EQ(spec.held_out_seeds, matrix.seeds);  // the leaderboard's own seeds
     for (std::uint64_t seed : spec.training_seeds)
         EXPECT_EQ(std::count(matrix.seeds.begin(), matrix.seeds.end(), seed), 0) << seed;
-    EXPECT_EQ(spec.plugins.size(), 4u);
+    std::set<std::string> named;  // every plugin of the sweeps is tuned, once
+    for (const EstimatorSweep& sweep : matrix.estimators) named.insert(sweep.plugin_id);
+    EXPECT_EQ(spec.plugins.size(), named.size());
 }
 
 }  // namespace
