@@ -14,7 +14,8 @@ set_tests_properties(cli.apply_rosbag PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
 
 estbench_add_test(test_apply_causal_estimators SOURCES test_apply_causal_estimators.cpp)
 add_dependencies(test_apply_causal_estimators estbench savitzky_golay alpha_beta_gamma
-  butterworth_difference levant_differentiator)
+  butterworth_difference levant_differentiator kalman_cv kalman_cj kalman_adaptive kalman_rts
+  savitzky_golay_centred)
 
 estbench_add_test(test_hostile_plugins SOURCES test_hostile_plugins.cpp LIBRARIES estbench_input)
 add_dependencies(test_hostile_plugins estbench estbench_test_plugins finite_difference kalman)

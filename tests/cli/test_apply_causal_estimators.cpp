@@ -1,5 +1,7 @@
-// `estbench apply` with each causal estimator of issue 8 (savitzky_golay, alpha_beta_gamma,
-// butterworth_difference, levant_differentiator), through the real binary, on the shipped example
+// `estbench apply` with each estimator added beside the paper's four (the causal savitzky_golay,
+// alpha_beta_gamma, butterworth_difference, levant_differentiator; the Kalman family's kalman_cv,
+// kalman_cj, kalman_adaptive; the whole-log kalman_rts and savitzky_golay_centred), through the
+// real binary, on the shipped example
 // logs (plain and rostopic CSV) and on a rostopic log with dropped messages
 // (tests/fixtures/input/rostopic_gap.csv): exit 0, one finite estimate row per sample with the
 // documented header; on the gapped log, whose joints are ramps, Savitzky-Golay's velocities are
@@ -60,10 +62,19 @@ std::size_t data_lines(const std::filesystem::path& log) {
     return lines - 1;  // the header
 }
 
-std::string header_for(std::size_t joints) {
+// Estimators that report variances, and the whole-log ones, beside the causal four above.
+const std::vector<std::pair<std::string, bool>> kOtherNewEstimators = {  // id, reports variances
+    {"kalman_cv", true},   {"kalman_cj", true}, {"kalman_adaptive", true},
+    {"kalman_rts", true},  {"savitzky_golay_centred", false}};
+
+std::string header_for(std::size_t joints, bool variances = false) {
     std::string header = "t";
     for (const char* prefix : {"q", "qd", "qdd"})
         for (std::size_t j = 1; j <= joints; ++j) header += "," + std::string(prefix) + std::to_string(j);
+    if (variances)
+        for (const char* prefix : {"qd", "qdd"})
+            for (std::size_t j = 1; j <= joints; ++j)
+                header += "," + std::string(prefix) + std::to_string(j) + "_var";
     return header;
 }
 
@@ -92,6 +103,25 @@ TEST(ApplyCausalEstimators, EachRunsOnTheExampleLogsAndALogWithGaps) {
             ASSERT_EQ(csv.rows.size(), data_lines(log)) << id << " " << log;
             for (const auto& row : csv.rows) {
                 ASSERT_EQ(row.size(), 1 + 3 * joints) << id;
+                for (double value : row) ASSERT_TRUE(std::isfinite(value)) << id << " " << log;
+            }
+        }
+}
+
+TEST(ApplyCausalEstimators, TheOtherNewEstimatorsRunOnTheSameLogs) {
+    const ScratchDir dir;
+    const std::filesystem::path source(ESTBENCH_SOURCE_DIR);
+    const std::vector<std::pair<std::filesystem::path, std::size_t>> logs = {
+        {source / "examples/logs/wave_plain.csv", 6},
+        {source / "examples/logs/wave_rostopic.csv", 6},
+        {source / "tests/fixtures/input/rostopic_gap.csv", 2}};
+    for (const auto& [id, variances] : kOtherNewEstimators)
+        for (const auto& [log, joints] : logs) {
+            const Csv csv = apply(id, log, dir);
+            EXPECT_EQ(csv.header, header_for(joints, variances)) << id << " " << log;
+            ASSERT_EQ(csv.rows.size(), data_lines(log)) << id << " " << log;
+            for (const auto& row : csv.rows) {
+                ASSERT_EQ(row.size(), 1 + (variances ? 5 : 3) * joints) << id;
                 for (double value : row) ASSERT_TRUE(std::isfinite(value)) << id << " " << log;
             }
         }
