@@ -13,7 +13,7 @@ add_executable(log_estimator_benchmarks log_estimator_benchmarks.cpp)
 target_link_libraries(log_estimator_benchmarks PRIVATE estbench_plugin_host benchmark::benchmark)
 target_compile_definitions(log_estimator_benchmarks PRIVATE
   ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
-add_dependencies(log_estimator_benchmarks savitzky_golay_centred)
+add_dependencies(log_estimator_benchmarks savitzky_golay_centred kalman_rts)
 set_target_properties(log_estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)
 # causal_estimator_benchmarks: the causal estimators of issue 8, kalman beside them for scale.

@@ -5,6 +5,7 @@
 //
 //   log/savitzky_golay_centred/w<ms>_p<order>/<rate>Hz   noisy sine (uniform noise,
 //                                  d = 0.026 rad) at 50 Hz, 1 kHz and 10 kHz
+//   log/kalman_rts/order<n>/<rate>Hz   the Kalman family's RTS smoother, orders 2-4, same logs
 //
 // Run: the binary with the usual Google Benchmark flags.
 #include "plugin_host/estimator_instance.hpp"
@@ -88,8 +89,9 @@ int main(int argc, char** argv) {
     const PluginCatalog catalog = PluginCatalog::discover({ESTBENCH_PLUGIN_DIR});
     const std::string id = "savitzky_golay_centred";
     const auto plugin = catalog.find(id);
-    if (!plugin) {
-        std::cerr << "log_estimator_benchmarks: plugin '" << id << "' not found in "
+    const auto smoother = catalog.find("kalman_rts");
+    if (!plugin || !smoother) {
+        std::cerr << "log_estimator_benchmarks: plugins '" << id << "' and 'kalman_rts' are needed in "
                   << ESTBENCH_PLUGIN_DIR << " (found: " << catalog.id_list() << ")\n";
         return 1;
     }
@@ -106,6 +108,13 @@ int main(int argc, char** argv) {
                         run_case(state, plugin, {{"window_s", window_s}, {"order", order}}, log);
                     })->Unit(benchmark::kMillisecond);
             }
+        for (double order : {2.0, 3.0, 4.0}) {
+            const std::string name =
+                "log/kalman_rts/order" + std::to_string(static_cast<int>(order)) + "/" + rate;
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+                run_case(state, smoother, {{"order", order}}, log);
+            })->Unit(benchmark::kMillisecond);
+        }
     }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
