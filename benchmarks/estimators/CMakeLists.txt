@@ -4,7 +4,8 @@ target_link_libraries(estimator_benchmarks PRIVATE estbench_plugin_host benchmar
 target_compile_definitions(estimator_benchmarks PRIVATE
   ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
 add_dependencies(estimator_benchmarks finite_difference kalman kalman_cv kalman_cj kalman_adaptive
-  foaw_endfit foaw_bestfit)
+  foaw_endfit foaw_bestfit alpha_beta_gamma butterworth_difference levant_differentiator
+  savitzky_golay)
 set_target_properties(estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)
 
@@ -15,13 +16,4 @@ target_compile_definitions(log_estimator_benchmarks PRIVATE
   ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
 add_dependencies(log_estimator_benchmarks savitzky_golay_centred kalman_rts)
 set_target_properties(log_estimator_benchmarks PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)
-# causal_estimator_benchmarks: the causal estimators of issue 8, kalman beside them for scale.
-add_executable(causal_estimator_benchmarks causal_estimator_benchmarks.cpp)
-target_link_libraries(causal_estimator_benchmarks PRIVATE estbench_plugin_host benchmark::benchmark)
-target_compile_definitions(causal_estimator_benchmarks PRIVATE
-  ESTBENCH_PLUGIN_DIR="${ESTBENCH_PLUGIN_OUTPUT_DIR}")
-add_dependencies(causal_estimator_benchmarks kalman savitzky_golay alpha_beta_gamma
-  butterworth_difference levant_differentiator)
-set_target_properties(causal_estimator_benchmarks PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)

@@ -31,6 +31,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -158,9 +159,10 @@ void register_case(const std::string& name, Case c) {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     const PluginCatalog catalog = PluginCatalog::discover({ESTBENCH_PLUGIN_DIR});
-    const std::vector<std::string> ids = {"finite_difference", "kalman",    "kalman_cv",
-                                          "kalman_cj",         "kalman_adaptive", "foaw_endfit",
-                                          "foaw_bestfit"};
+    const std::vector<std::string> ids = {
+        "finite_difference", "kalman",           "kalman_cv",       "kalman_cj",
+        "kalman_adaptive",   "foaw_endfit",      "foaw_bestfit",    "alpha_beta_gamma",
+        "butterworth_difference", "levant_differentiator", "savitzky_golay"};
     for (const std::string& id : ids)
         if (!catalog.find(id)) {
             std::cerr << "estimator_benchmarks: plugin '" << id << "' not found in "
@@ -179,6 +181,14 @@ int main(int argc, char** argv) {
             register_case("update/" + id + "/" + rate, {catalog.find(id), {}, paper_sensor, table});
         register_case("update/kalman_white_jerk/" + rate,
                       {catalog.find("kalman"), {{"noise_model", 1}}, paper_sensor, table});
+        // Savitzky-Golay's cost grows with its order and, below order + 1 samples per window,
+        // takes its slow path.
+        for (const auto& [name, order, window_s] :
+             {std::tuple{"order2_0.2s", 2.0, 0.2}, std::tuple{"order3_0.2s", 3.0, 0.2},
+              std::tuple{"order3_0.05s", 3.0, 0.05}})
+            register_case("update/savitzky_golay_" + std::string(name) + "/" + rate,
+                          {catalog.find("savitzky_golay"), {{"order", order}, {"window_s", window_s}},
+                           paper_sensor, table});
         // The Kalman family without the Riccati steady state: the full recursion every step.
         for (const char* id : {"kalman_cv", "kalman", "kalman_cj"})
             register_case("update/" + std::string(id) + "_recursion/" + rate,
