@@ -15,6 +15,8 @@ namespace estbench::cli {
 namespace {
 // Exit status when the folders lack results of some planned runs (outputs are still written).
 constexpr int kIncompleteExitStatus = 3;
+// Exit status when result or kept-estimates files are damaged (no table is written).
+constexpr int kDamagedExitStatus = 5;
 }  // namespace
 
 void register_leaderboard_command(CLI::App& app, CommandAction& action) {
@@ -40,7 +42,16 @@ void register_leaderboard_command(CLI::App& app, CommandAction& action) {
             for (const auto& s : *sources) options.sources.emplace_back(s);
             options.output_dir = *output;
             options.command_line = command_line_text();
-            const MergeSummary summary = merge_run_folders(options);
+            MergeSummary summary;
+            try {
+                summary = merge_run_folders(options);
+            } catch (const DamagedFilesError& e) {
+                for (const std::string& problem : e.problems()) spdlog::error("{}", problem);
+                spdlog::error("{} damaged file{}: no table was written. `estbench run ... --resume` "
+                              "in the folder that made them runs those runs again",
+                              e.problems().size(), e.problems().size() == 1 ? "" : "s");
+                return kDamagedExitStatus;
+            }
             const auto& a = summary.aggregation;
             const std::string out = output->empty() ? sources->front() : *output;
             if (a.missing() > 0) {

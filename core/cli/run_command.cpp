@@ -16,12 +16,18 @@ namespace estbench::cli {
 
 namespace {
 
+// Exit statuses of `estbench run` (docs/running-a-matrix.md, "What is promised").
+constexpr int kSomeRunsFailedExitStatus = 2;  // finished; some runs' status is not ok
+constexpr int kHostFailureExitStatus = 4;     // stopped by a host failure; --resume finishes it
+constexpr int kSignalExitStatusBase = 128;    // + the signal: stopped by SIGINT (130), SIGTERM (143)
+
 struct RunCommandOptions {
     std::string matrix_file;
     std::string output_dir;
     std::size_t jobs = 0;
     std::string shard = "1/1";
     bool resume = false;
+    bool retry_failed = false;
     bool truth_only = false;
     std::string cache_dir;
     double memory_limit_mib = 0.0;  // 0: the matrix's limits.memory_mib
@@ -48,6 +54,9 @@ void register_run_command(CLI::App& app, CommandAction& action) {
                         "Run only shard I of N (I/N): the cells whose index % N == I - 1");
     command->add_flag("--resume", options->resume,
                       "Finish a run folder that already holds a run: runs with a result are kept");
+    command->add_flag("--retry-failed", options->retry_failed,
+                      "With --resume: run again the runs recorded as crashed or timeout (e.g. "
+                      "after a machine was overloaded); other statuses are results and are kept");
     command->add_option("--cache-dir", options->cache_dir,
                         "Folder of the truth cache (default: <run folder>/cache); may be shared "
                         "by several run folders");
@@ -72,6 +81,12 @@ void register_run_command(CLI::App& app, CommandAction& action) {
             run.jobs = options->jobs;
             run.shard = parse_shard(options->shard);
             run.resume = options->resume;
+            if (options->retry_failed && !options->resume) {
+                spdlog::error("estbench run: --retry-failed retries the failed runs of an existing "
+                              "run folder; give it with --resume");
+                return 1;
+            }
+            run.retry_failed = options->retry_failed;
             run.plugin_folders = options->plugins.folders;
             run.catalog = catalog_options(options->plugins);
             if (options->memory_limit_mib > 0.0) run.memory_limit_mib = options->memory_limit_mib;
@@ -80,17 +95,35 @@ void register_run_command(CLI::App& app, CommandAction& action) {
             run.command_line = command_line_text();
             run.progress_bar = ::isatty(STDERR_FILENO) == 1;
             run.truth_only = options->truth_only;
-            const MatrixRunSummary summary = run_matrix(run);
+            MatrixRunSummary summary;
+            try {
+                summary = run_matrix(run);
+            } catch (const HostError& e) {
+                spdlog::error("{}", e.what());
+                return kHostFailureExitStatus;
+            } catch (const RunInterrupted& e) {
+                spdlog::error("{}", e.what());
+                return kSignalExitStatusBase + e.signal;
+            }
             if (run.truth_only) {
                 spdlog::info("truth cached in {:.1f} s", summary.wall_time_s);
                 return 0;
             }
             std::string statuses;
-            for (const auto& [status, n] : summary.aggregation.by_status)
+            std::size_t failed = summary.aggregation.missing();
+            for (const auto& [status, n] : summary.aggregation.by_status) {
                 statuses += (statuses.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+                if (status != "ok") failed += n;
+            }
             spdlog::info("{} runs ({}) in {:.1f} s; results in {}", summary.aggregation.found,
                          statuses.empty() ? "none" : statuses, summary.wall_time_s,
                          summary.output_dir.string());
+            if (failed > 0) {
+                spdlog::warn("{} of the {} runs did not end ok (their status and message are in "
+                             "runs.csv); exit status {}", failed, summary.aggregation.expected,
+                             kSomeRunsFailedExitStatus);
+                return kSomeRunsFailedExitStatus;
+            }
             return 0;
         };
     });

@@ -37,6 +37,17 @@ std::string sensor_identity_text(const SensorModel& sensor) {
     return text;
 }
 
+std::string limits_identity_text(const Matrix& matrix) {
+    return "timeout_s=" + exact_number_text(matrix.timeout_s) +
+           ";memory_mib=" + exact_number_text(matrix.memory_limit_mib) + ";cpu_time_s=" +
+           (matrix.cpu_time_limit_s ? exact_number_text(*matrix.cpu_time_limit_s) : std::string("none"));
+}
+
+std::string keep_identity_text(const KeepRule& keep, bool keeps_estimates) {
+    if (!keeps_estimates) return "";
+    return "window_s=" + exact_number_text(keep.window_begin_s) + "," + exact_number_text(keep.window_end_s);
+}
+
 std::string run_id(const RunIdentity& identity) {
     std::string fields;
     auto add = [&fields](const std::string& name, const std::string& value) {
@@ -56,6 +67,8 @@ std::string run_id(const RunIdentity& identity) {
     add("warmup_s", exact_number_text(identity.scoring.warmup_s));
     add("delay_search_min_s", exact_number_text(identity.scoring.delay_search_min_s));
     add("delay_search_max_s", exact_number_text(identity.scoring.delay_search_max_s));
+    if (!identity.limits.empty()) add("limits", identity.limits);
+    if (!identity.keep.empty()) add("keep", identity.keep);
     return sha256_hex(fields).substr(0, 16);
 }
 

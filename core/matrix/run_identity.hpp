@@ -22,7 +22,18 @@ struct RunIdentity {
     std::string sensor;          // canonical text of the sensor model (sensor_identity_text)
     std::uint64_t seed = 0;
     MatrixScoring scoring;
+    // The limits a run is held to (limits_identity_text) and, for a kept run, the keep window
+    // (keep_identity_text): a changed timeout or window gives new ids, so --resume runs those
+    // runs again rather than mixing results made under two settings. Empty: not part of the id.
+    std::string limits;
+    std::string keep;
 };
+
+// "timeout_s=..;memory_mib=..;cpu_time_s=.." (cpu_time_s "none" when unlimited).
+std::string limits_identity_text(const Matrix& matrix);
+
+// "window_s=begin,end" for a run that keeps its estimates; empty for one that does not.
+std::string keep_identity_text(const KeepRule& keep, bool keeps_estimates);
 
 // Every field of the sensor model, in a fixed order, numbers round-trip exact.
 std::string sensor_identity_text(const SensorModel& sensor);

@@ -11,10 +11,14 @@ namespace estbench {
 
 namespace {
 
-// A name no other writer uses: this process's id and a per-process counter.
+// A name no other writer uses: this host's name, this process's id and a per-process counter
+// (host and pid let a cleaner shared by several hosts tell a dead writer's leftover from a live
+// writer's file: runner/temporary_files.hpp).
 std::filesystem::path temporary_name(const std::filesystem::path& target) {
     static std::atomic<unsigned> counter{0};
-    const std::string suffix = ".tmp-" + std::to_string(::getpid()) + "-" +
+    char host[256] = {};
+    if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+    const std::string suffix = ".tmp-" + std::string(host) + "-" + std::to_string(::getpid()) + "-" +
                                std::to_string(counter.fetch_add(1));
     return target.parent_path() / ("." + target.filename().string() + suffix);
 }

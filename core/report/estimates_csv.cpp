@@ -2,6 +2,7 @@
 
 #include "report/atomic_file.hpp"
 #include "report/number_text.hpp"
+#include "results/end_record.hpp"
 
 #include <stdexcept>
 
@@ -44,22 +45,29 @@ std::string estimates_csv_header(std::size_t joint_count, bool with_variances) {
     return line;
 }
 
+namespace {
+
+void append_sample(std::string& chunk, const KinematicSeries& estimates, std::size_t k) {
+    append_number(chunk, estimates.time_s[k]);
+    append_row(chunk, estimates.position_rad, k);
+    append_row(chunk, estimates.velocity_rad_s, k);
+    append_row(chunk, estimates.acceleration_rad_s2, k);
+    if (estimates.has_variances()) {
+        append_row(chunk, estimates.velocity_variance, k);
+        append_row(chunk, estimates.acceleration_variance, k);
+    }
+    chunk += '\n';
+}
+
+}  // namespace
+
 void write_estimates_csv(const std::filesystem::path& file, const KinematicSeries& estimates) {
     check_shape(estimates);
-    const bool variances = estimates.has_variances();
     AtomicFileWriter writer(file);
-    std::string chunk = estimates_csv_header(estimates.joint_count(), variances) + "\n";
+    std::string chunk = estimates_csv_header(estimates.joint_count(), estimates.has_variances()) + "\n";
     constexpr std::size_t kChunkBytes = 1 << 20;  // write in ~1 MiB pieces, whatever the size
     for (std::size_t k = 0; k < estimates.sample_count(); ++k) {
-        append_number(chunk, estimates.time_s[k]);
-        append_row(chunk, estimates.position_rad, k);
-        append_row(chunk, estimates.velocity_rad_s, k);
-        append_row(chunk, estimates.acceleration_rad_s2, k);
-        if (variances) {
-            append_row(chunk, estimates.velocity_variance, k);
-            append_row(chunk, estimates.acceleration_variance, k);
-        }
-        chunk += '\n';
+        append_sample(chunk, estimates, k);
         if (chunk.size() >= kChunkBytes) {
             writer.write(chunk);
             chunk.clear();
@@ -67,6 +75,13 @@ void write_estimates_csv(const std::filesystem::path& file, const KinematicSerie
     }
     writer.write(chunk);
     writer.commit();
+}
+
+void write_kept_estimates_csv(const std::filesystem::path& file, const KinematicSeries& estimates) {
+    check_shape(estimates);
+    std::string text = estimates_csv_header(estimates.joint_count(), estimates.has_variances()) + "\n";
+    for (std::size_t k = 0; k < estimates.sample_count(); ++k) append_sample(text, estimates, k);
+    write_file_atomically(file, with_end_record(std::move(text), estimates.sample_count()));
 }
 
 }  // namespace estbench

@@ -18,4 +18,8 @@ std::string estimates_csv_header(std::size_t joint_count, bool with_variances);
 // the series' matrices do not match its time count.
 void write_estimates_csv(const std::filesystem::path& file, const KinematicSeries& estimates);
 
+// A kept-estimates file (estimates/<id>.csv of a run folder): the same rows, whole in memory
+// (the keep window bounds them), followed by the end record (results/end_record.hpp).
+void write_kept_estimates_csv(const std::filesystem::path& file, const KinematicSeries& estimates);
+
 }  // namespace estbench

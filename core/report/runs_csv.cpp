@@ -3,6 +3,7 @@
 #include "report/atomic_file.hpp"
 #include "report/csv_text.hpp"
 #include "report/number_text.hpp"
+#include "results/end_record.hpp"
 
 namespace estbench {
 
@@ -36,6 +37,10 @@ std::string runs_csv_text(const std::vector<RunRow>& rows) {
         text += '\n';
     }
     return text;
+}
+
+std::string run_result_text(const std::vector<RunRow>& rows) {
+    return with_end_record(runs_csv_text(rows), rows.size());
 }
 
 void write_runs_csv(const std::filesystem::path& file, const std::vector<RunRow>& rows) {

@@ -4,7 +4,8 @@ find_package(Boost 1.74 REQUIRED)
 add_library(estbench_results STATIC
   statistics.cpp
   leaderboard.cpp
-  run_folder_reader.cpp)
+  run_folder_reader.cpp
+  end_record.cpp)
 target_include_directories(estbench_results PUBLIC ${ESTBENCH_CORE_DIR})
-target_link_libraries(estbench_results PUBLIC estbench_series PRIVATE estbench_input Boost::headers)
+target_link_libraries(estbench_results PUBLIC estbench_series PRIVATE estbench_input estbench_hashing Boost::headers)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_results)

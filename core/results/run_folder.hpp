@@ -11,6 +11,7 @@ namespace fs = std::filesystem;
 inline fs::path plan_file(const fs::path& dir) { return dir / "plan.csv"; }
 inline fs::path matrix_copy(const fs::path& dir) { return dir / "matrix.yaml"; }
 inline fs::path shard_file(const fs::path& dir) { return dir / "shard.txt"; }
+inline fs::path settings_file(const fs::path& dir) { return dir / "settings.txt"; }
 inline fs::path runs_dir(const fs::path& dir) { return dir / "runs"; }
 inline fs::path run_result_file(const fs::path& dir, const std::string& run_id) {
     return runs_dir(dir) / (run_id + ".csv");

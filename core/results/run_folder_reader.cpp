@@ -2,6 +2,7 @@
 
 #include "input/csv_rows.hpp"
 #include "input/log_read_error.hpp"
+#include "results/end_record.hpp"
 #include "results/run_folder.hpp"
 
 #include <charconv>
@@ -48,6 +49,7 @@ bool next_row(CsvRows& rows, std::vector<std::string_view>& fields, std::size_t 
     } catch (const LogReadError& e) {
         throw RunFolderError(e.what());
     }
+    if (any && !fields.empty() && fields[0].substr(0, 4) == "#end") return false;  // end record
     if (any && fields.size() != columns)
         fail_at(rows, 0, "", "expected " + std::to_string(columns) + " fields, found " +
                                  std::to_string(fields.size()));
@@ -167,8 +169,13 @@ std::optional<std::vector<RunRow>> read_run_result(const std::filesystem::path& 
     const auto file = run_folder::run_result_file(dir, run.run_id);
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error)) return std::nullopt;
+    const EndRecordCheck whole = check_end_record_file(file);
+    if (!whole.ok()) throw RunFolderError(file.string() + ": damaged result file: " + whole.problem);
     std::vector<RunRow> rows = read_run_rows(file);
     if (rows.empty()) throw RunFolderError(file.string() + ": no rows; expected one per joint");
+    if (rows.size() != whole.rows)
+        throw RunFolderError(file.string() + ": damaged result file: " + std::to_string(rows.size()) +
+                             " rows, but its end record says " + std::to_string(whole.rows));
     for (const RunRow& row : rows)
         if (row.estimator != run.estimator || row.params != run.params ||
             row.scenario != run.scenario || row.rate_hz != run.rate_hz ||
@@ -176,6 +183,14 @@ std::optional<std::vector<RunRow>> read_run_result(const std::filesystem::path& 
             throw RunFolderError(file.string() + ": its rows belong to another run than " +
                                  run.run_id + " of plan.csv");
     return rows;
+}
+
+std::string kept_estimates_problem(const std::filesystem::path& dir, const PlannedRun& run) {
+    const auto file = run_folder::estimates_dir(dir) / run_folder::kept_estimates_name(run.run_id);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error)) return file.string() + ": missing";
+    const EndRecordCheck whole = check_end_record_file(file);
+    return whole.ok() ? std::string() : file.string() + ": damaged kept-estimates file: " + whole.problem;
 }
 
 }  // namespace estbench

@@ -36,7 +36,16 @@ void copy_into(const fs::path& from, const fs::path& to) {
     fs::rename(temporary, to);
 }
 
+std::string joined_lines(const std::vector<std::string>& lines) {
+    std::string text = std::to_string(lines.size()) + " damaged file" + (lines.size() == 1 ? "" : "s") + ":";
+    for (const std::string& line : lines) text += "\n  " + line;
+    return text;
+}
+
 }  // namespace
+
+DamagedFilesError::DamagedFilesError(std::vector<std::string> problems)
+    : RunFolderError(joined_lines(problems)), problems_(std::move(problems)) {}
 
 AggregationSummary aggregate_results(const std::vector<PlannedRun>& plan,
                                      const std::vector<bool>& expected,
@@ -46,13 +55,24 @@ AggregationSummary aggregate_results(const std::vector<PlannedRun>& plan,
     std::vector<RunRow> rows;
     std::vector<KeptEstimatesEntry> kept;
     std::set<std::string> scenarios_kept;
+    std::vector<std::string> damaged;
+    std::vector<std::pair<fs::path, fs::path>> kept_copies;  // from, to: once nothing is damaged
     for (const PlannedRun& run : plan) {
         if (!expected[run.index]) continue;
         ++summary.expected;
         std::optional<std::vector<RunRow>> result;
-        for (const fs::path& source : sources)
-            if ((result = read_run_result(source, run))) break;
-        if (!result) continue;
+        bool bad = false;
+        for (const fs::path& source : sources) {
+            try {
+                result = read_run_result(source, run);
+            } catch (const RunFolderError& e) {
+                damaged.emplace_back(e.what());
+                bad = true;
+                break;
+            }
+            if (result) break;
+        }
+        if (bad || !result) continue;
         ++summary.found;
         const RunStatus status = result->front().status;
         ++summary.by_status[std::string(run_status_name(status))];
@@ -63,13 +83,19 @@ AggregationSummary aggregate_results(const std::vector<PlannedRun>& plan,
             const fs::path file = run_folder::estimates_dir(source) / name;
             std::error_code error;
             if (!fs::is_regular_file(file, error)) continue;
-            copy_into(file, run_folder::estimates_dir(output_dir) / name);
+            if (const std::string problem = kept_estimates_problem(source, run); !problem.empty()) {
+                damaged.push_back(problem);
+                break;
+            }
+            kept_copies.emplace_back(file, run_folder::estimates_dir(output_dir) / name);
             kept.push_back({run.estimator, run.params, run.scenario, run.rate_hz, run.sensor,
                             run.seed, name});
             scenarios_kept.insert(run.scenario);
             break;
         }
     }
+    if (!damaged.empty()) throw DamagedFilesError(damaged);
+    for (const auto& [from, to] : kept_copies) copy_into(from, to);
     fs::create_directories(output_dir);
     write_runs_csv(run_folder::runs_csv(output_dir), rows);
     write_leaderboard_csv(run_folder::leaderboard_csv(output_dir), compute_leaderboard(plan, rows));

@@ -6,6 +6,8 @@
 
 #include "results/planned_run.hpp"
 
+#include "results/run_folder_reader.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -21,10 +23,23 @@ struct AggregationSummary {
     std::size_t missing() const { return expected - found; }
 };
 
+// Result or kept-estimates files that do not match their end record (cut short, a byte
+// changed) or are malformed: what() names them all, one per line. No table is written then,
+// rather than tables with fewer rows or a wrong number.
+class DamagedFilesError : public RunFolderError {
+public:
+    explicit DamagedFilesError(std::vector<std::string> problems);
+    const std::vector<std::string>& problems() const { return problems_; }
+
+private:
+    std::vector<std::string> problems_;  // "<file>: <what is wrong>"
+};
+
 // For every planned run with expected[i], takes its result from the first of `sources` that
 // has one. Writes the tables into `output_dir`; kept estimates and truth windows found in other
-// source folders are copied in. Throws RunFolderError for a malformed result file and
-// ReportWriteError when a table cannot be written.
+// source folders are copied in. Throws DamagedFilesError naming every damaged result and
+// kept-estimates file (before writing anything), ReportWriteError when a table cannot be
+// written.
 AggregationSummary aggregate_results(const std::vector<PlannedRun>& plan,
                                      const std::vector<bool>& expected,
                                      const std::vector<std::filesystem::path>& sources,

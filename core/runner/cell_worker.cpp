@@ -3,15 +3,19 @@
 #include "report/atomic_file.hpp"
 #include "report/number_text.hpp"
 #include "report/runs_csv.hpp"
+#include "results/end_record.hpp"
 #include "results/run_folder.hpp"
 #include "runner/child_process.hpp"
+#include "runner/host_failure.hpp"
 #include "runner/run_execution.hpp"
 #include "sensor/sensor_model.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <chrono>
+#include <optional>
 #include <sstream>
+#include <system_error>
 
 namespace estbench {
 
@@ -20,12 +24,39 @@ namespace {
 constexpr const char* kStatusPrefix = "STATUS ";
 
 // What the run's own child process does: execute, then send "STATUS <s>\n" + the rows' CSV.
+// A kept-estimates file that cannot be written is the host's failure, not the run's result.
 int run_in_child(const RunInputs& inputs, int fd) {
-    const std::vector<RunRow> rows = execute_run(inputs);
+    std::vector<RunRow> rows;
+    try {
+        rows = execute_run(inputs);
+    } catch (const ReportWriteError& e) {
+        write_all(fd, std::string(kHostFailurePrefix) + e.what());
+        return kHostFailureExitCode;
+    } catch (const std::filesystem::filesystem_error& e) {
+        write_all(fd, std::string(kHostFailurePrefix) + e.what());
+        return kHostFailureExitCode;
+    }
     const RunStatus status = rows.empty() ? RunStatus::error : rows.front().status;
     const std::string message =
-        std::string(kStatusPrefix) + std::string(run_status_name(status)) + "\n" + runs_csv_text(rows);
+        std::string(kStatusPrefix) + std::string(run_status_name(status)) + "\n" + run_result_text(rows);
     return write_all(fd, message) ? 0 : 74;
+}
+
+// What a host failure reported by a worker says ("cannot write ...: No space left on device").
+std::string host_failure_text(const ChildOutcome& outcome) {
+    const auto at = outcome.output.find(kHostFailurePrefix);
+    std::string text = at == std::string::npos ? "the run's worker process met a host failure"
+                                               : outcome.output.substr(at + kHostFailurePrefix.size());
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    return text;
+}
+
+// Tells the runner that the cell stopped at a host failure; the cell's worker then exits.
+int report_host_failure(int report_fd, std::size_t run_index, std::string text) {
+    for (char& c : text)
+        if (c == '\n') c = ' ';
+    write_all(report_fd, std::string(kHostFailurePrefix) + std::to_string(run_index) + " " + text + "\n");
+    return kHostFailureExitCode;
 }
 
 std::string seconds_text(double s) { return number_text(s) + " s"; }
@@ -75,7 +106,7 @@ std::vector<RunRow> rows_from_outcome(const PlannedRun& run, const ChildOutcome&
                                             newline - std::string(kStatusPrefix).size());
         const std::string body = out.substr(newline + 1);
         if (auto parsed = parse_run_status(name);
-            parsed && body.rfind(runs_csv_header() + "\n", 0) == 0 && body.back() == '\n') {
+            parsed && body.rfind(runs_csv_header() + "\n", 0) == 0 && check_end_record(body).ok()) {
             status = *parsed;
             csv = body;
             return {};
@@ -97,6 +128,17 @@ std::string done_line(std::size_t run_index, RunStatus status) {
     return "done " + std::to_string(run_index) + " " + std::string(run_status_name(status)) + "\n";
 }
 
+bool parse_host_failure_line(const std::string& line, std::size_t& run_index, std::string& text) {
+    if (line.rfind(kHostFailurePrefix, 0) != 0) return false;
+    const std::string rest = line.substr(kHostFailurePrefix.size());
+    const auto space = rest.find(' ');
+    if (space == std::string::npos) return false;
+    auto [ptr, error] = std::from_chars(rest.data(), rest.data() + space, run_index);
+    if (error != std::errc() || ptr != rest.data() + space) return false;
+    text = rest.substr(space + 1);
+    return true;
+}
+
 bool parse_done_line(const std::string& line, std::size_t& run_index, RunStatus& status) {
     std::istringstream in(line);
     std::string word, index_text, status_text;
@@ -111,7 +153,7 @@ bool parse_done_line(const std::string& line, std::size_t& run_index, RunStatus&
 
 void write_run_result(const std::filesystem::path& output_dir, const PlannedRun& run,
                       const std::vector<RunRow>& rows) {
-    write_runs_csv(run_folder::run_result_file(output_dir, run.run_id), rows);
+    write_file_atomically(run_folder::run_result_file(output_dir, run.run_id), run_result_text(rows));
 }
 
 ChildLimits run_worker_limits(const Matrix& matrix) {
@@ -157,14 +199,26 @@ int run_cell(const CellJob& job, int report_fd) {
             const auto deadline = std::chrono::steady_clock::now() +
                                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_s));
-            ChildProcess child = ChildProcess::start(
-                [&inputs](int fd) { return run_in_child(inputs, fd); }, {report_fd}, limits);
-            const ChildOutcome outcome = child.wait(deadline);
+            std::optional<ChildProcess> child;
+            try {
+                child = ChildProcess::start([&inputs](int fd) { return run_in_child(inputs, fd); },
+                                            {report_fd}, limits);
+            } catch (const std::system_error& e) {
+                return report_host_failure(report_fd, index,
+                                           std::string("cannot create the run's worker process: ") + e.what());
+            }
+            const ChildOutcome outcome = child->wait(deadline);
+            if (outcome.kind == ChildOutcome::Kind::exited && outcome.exit_code == kHostFailureExitCode)
+                return report_host_failure(report_fd, index, host_failure_text(outcome));
             rows = rows_from_outcome(run, outcome, timeout_s, status, csv);
             apply_limit_status(outcome, limits, status, rows, csv, run);
         }
-        if (csv.empty()) csv = runs_csv_text(rows);
-        write_file_atomically(run_folder::run_result_file(job.output_dir, run.run_id), csv);
+        if (csv.empty()) csv = run_result_text(rows);
+        try {
+            write_file_atomically(run_folder::run_result_file(job.output_dir, run.run_id), csv);
+        } catch (const ReportWriteError& e) {
+            return report_host_failure(report_fd, index, e.what());
+        }
         if (!write_all(report_fd, done_line(index, status))) return 75;
     }
     return 0;

@@ -29,14 +29,20 @@ struct CellJob {
 ChildLimits run_worker_limits(const Matrix& matrix);
 
 // The body of the cell's worker process; returns its exit status. Never throws for a
-// failing plugin: every run gets a result file.
+// failing plugin: every run gets a result file. At a host failure (a file that cannot be
+// written, a worker that cannot be created) it reports it and returns kHostFailureExitCode,
+// leaving that run and the cell's later ones without a result.
 int run_cell(const CellJob& job, int report_fd);
+
+// The line a cell worker writes when run `run_index` met a host failure (runner/host_failure.hpp)
+// and the cell stopped there, and its parser.
+bool parse_host_failure_line(const std::string& line, std::size_t& run_index, std::string& text);
 
 // The status-report line a cell worker writes for a finished run, and its parser.
 std::string done_line(std::size_t run_index, RunStatus status);
 bool parse_done_line(const std::string& line, std::size_t& run_index, RunStatus& status);
 
-// Writes the run's result file atomically. Throws ReportWriteError.
+// Writes the run's result file (with its end record) atomically. Throws ReportWriteError.
 void write_run_result(const std::filesystem::path& output_dir, const PlannedRun& run,
                       const std::vector<RunRow>& rows);
 

@@ -122,6 +122,7 @@ MatrixPlan make_plan(const Matrix& matrix, const PluginCatalog& catalog,
     std::vector<std::string> sensor_texts;
     for (const SensorModel& sensor : matrix.sensors) sensor_texts.push_back(sensor_identity_text(sensor));
     plan.cells = expand_cells(matrix);
+    const std::string limits_text = limits_identity_text(matrix);
     for (std::size_t c = 0; c < plan.cells.size(); ++c) {
         const CellKey& cell = plan.cells[c];
         const Scenario& scenario = plan.scenarios[cell.scenario];
@@ -146,7 +147,8 @@ MatrixPlan make_plan(const Matrix& matrix, const PluginCatalog& catalog,
             RunIdentity identity{run.estimator, run.plugin_version, configuration.plugin_sha256,
                                  run.params, scenario.name,
                                  scenario.content_hash, matrix.truth_rate_hz, rate,
-                                 sensor_texts[cell.sensor], seed, matrix.scoring};
+                                 sensor_texts[cell.sensor], seed, matrix.scoring,
+                                 limits_text, keep_identity_text(matrix.keep, keep)};
             run.run_id = run_id(identity);
             plan.runs.push_back(std::move(run));
         }

@@ -14,10 +14,13 @@
 #include "runner/cell_worker.hpp"
 #include "runner/child_process.hpp"
 #include "runner/folder_lock.hpp"
+#include "runner/host_failure.hpp"
 #include "runner/host_facts.hpp"
 #include "runner/matrix_plan.hpp"
 #include "runner/progress.hpp"
 #include "runner/run_execution.hpp"
+#include "runner/run_settings.hpp"
+#include "runner/temporary_files.hpp"
 #include "runner/truth_cache.hpp"
 
 #include <spdlog/spdlog.h>
@@ -32,6 +35,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <poll.h>
@@ -55,22 +59,66 @@ std::string run_label(const PlannedRun& run) {
            ", seed " + std::to_string(run.seed);
 }
 
-// Temporary files of writers that were killed (a run at its time limit, a killed runner).
-void remove_temporary_files(const fs::path& dir) {
-    std::error_code error;
-    for (const fs::path& folder : {run_folder::runs_dir(dir), run_folder::estimates_dir(dir)})
-        for (const auto& entry : fs::directory_iterator(folder, error)) {
-            const std::string name = entry.path().filename().string();
-            if (name.size() > 1 && name[0] == '.' &&
-                (name.find(".tmp-") != std::string::npos || name.find(".copy") != std::string::npos))
-                fs::remove(entry.path(), error);
-        }
+// Set by SIGINT/SIGTERM: the scheduler stops its workers and the run says how to resume.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int signal_number) {
+    if (g_stop_signal != 0) {  // a second one: stop at once
+        ::signal(signal_number, SIG_DFL);
+        ::raise(signal_number);
+    }
+    g_stop_signal = signal_number;
+}
+
+// SIGINT and SIGTERM handled (not restarted, so that poll() returns) while the run works.
+class StopSignals {
+public:
+    StopSignals() {
+        g_stop_signal = 0;
+        struct sigaction action {};
+        action.sa_handler = on_stop_signal;
+        sigemptyset(&action.sa_mask);
+        ::sigaction(SIGINT, &action, &old_int_);
+        ::sigaction(SIGTERM, &action, &old_term_);
+    }
+    ~StopSignals() {
+        ::sigaction(SIGINT, &old_int_, nullptr);
+        ::sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    struct sigaction old_int_ {};
+    struct sigaction old_term_ {};
+};
+
+// Temporary files of writers that were killed (a run at its time limit, a killed runner), in
+// every folder of the run folder and in the truth cache. A cache outside the run folder may be
+// shared with runs still writing: there only the leftovers of dead writers go.
+void remove_leftovers(const fs::path& dir, const fs::path& cache_dir) {
+    for (const fs::path& folder : {dir, run_folder::runs_dir(dir), run_folder::estimates_dir(dir),
+                                   run_folder::truth_dir(dir), run_folder::default_cache_dir(dir)})
+        remove_temporary_files(folder, TemporaryFileOwners::any);
+    const fs::path relative = cache_dir.lexically_relative(dir);
+    const bool inside = !relative.empty() && *relative.begin() != "..";
+    remove_temporary_files(cache_dir, inside ? TemporaryFileOwners::any
+                                             : TemporaryFileOwners::dead_on_this_host);
+}
+
+// The command that finishes this run: the command line given, with --resume.
+std::string resume_command(const MatrixRunOptions& options, const fs::path& dir) {
+    std::string command = options.command_line;
+    if (command.empty()) command = "estbench run " + options.matrix_file.string() + " -o " + dir.string();
+    if (command.find("--resume") == std::string::npos) command += " --resume";
+    return command;
 }
 
 // Refuses a folder that already holds a run unless resuming; then writes the plan, a copy of
 // the matrix and the shard, and removes temporary files left by a killed run.
 void prepare_folder(const MatrixRunOptions& options, const MatrixPlan& plan, const fs::path& dir,
-                    const std::string& plan_text) {
+                    const fs::path& cache_dir, const std::string& plan_text,
+                    const std::string& settings_text) {
     const fs::path plan_file = run_folder::plan_file(dir);
     std::error_code error;
     if (fs::exists(plan_file, error)) {
@@ -82,13 +130,21 @@ void prepare_folder(const MatrixRunOptions& options, const MatrixPlan& plan, con
             spdlog::warn("{}: the matrix, its scenarios or the plugins changed since this folder "
                          "was started; runs that are no longer planned are ignored",
                          plan_file.string());
+        // Each of these is in the run ids (or the truth cache key): the runs it decides are new
+        // runs and are run again; their old results stay in runs/ but are left out of the tables.
+        const fs::path settings = run_folder::settings_file(dir);
+        if (fs::exists(settings, error))
+            for (const std::string& change : run_settings_changes(read_text(settings), settings_text))
+                spdlog::warn("{}: changed since this folder was started: {}; the runs it decides are "
+                             "run again under the new setting", settings.string(), change);
     }
     fs::create_directories(run_folder::runs_dir(dir));
     fs::create_directories(run_folder::estimates_dir(dir));
     fs::create_directories(run_folder::truth_dir(dir));
-    remove_temporary_files(dir);
+    remove_leftovers(dir, cache_dir);
     write_file_atomically(run_folder::matrix_copy(dir), read_text(plan.matrix.file));
     write_file_atomically(run_folder::plan_file(dir), plan_text);
+    write_file_atomically(run_folder::settings_file(dir), settings_text);
     write_file_atomically(run_folder::shard_file(dir), options.shard.text() + "\n");
 }
 
@@ -136,8 +192,15 @@ public:
     // A descriptor the worker processes must not hold (the run folder's lock).
     void close_in_workers(int fd) { inherited_fds_.push_back(fd); }
 
+    // Runs everything queued. Throws HostError at a host failure and RunInterrupted at SIGINT
+    // or SIGTERM, after stopping every worker: the runs they did not finish have no result.
     void run() {
         while (!truth_queue_.empty() || !cell_queue_.empty() || !running_.empty()) {
+            if (g_stop_signal != 0 || !host_failure_.empty()) {
+                running_.clear();  // kills and reaps each worker (~ChildProcess)
+                if (!host_failure_.empty()) throw HostError(host_failure_);
+                throw RunInterrupted(g_stop_signal, "");
+            }
             start_what_we_can();
             if (running_.empty()) {
                 if (!truth_queue_.empty() || !cell_queue_.empty())
@@ -147,6 +210,7 @@ public:
             wait_and_collect();
             progress_.tick();
         }
+        if (g_stop_signal != 0) throw RunInterrupted(g_stop_signal, "");
     }
 
 private:
@@ -165,7 +229,7 @@ private:
     }
 
     void start_what_we_can() {
-        while (running_.size() < jobs_) {
+        while (running_.size() < jobs_ && host_failure_.empty() && g_stop_signal == 0) {
             if (!truth_queue_.empty()) {
                 const std::size_t s = truth_queue_.front();
                 truth_queue_.erase(truth_queue_.begin());
@@ -203,15 +267,22 @@ private:
         const fs::path file = state.cache_file;
         Running r{ChildProcess::start(
                       [&scenario, rate, file](int fd) {
+                          SimulationResult result;
                           try {
-                              const SimulationResult result = simulate_scenario(scenario, rate);
+                              result = simulate_scenario(scenario, rate);
+                          } catch (const std::exception& e) {
+                              write_all(fd, e.what());
+                              return 1;
+                          }
+                          // A truth that cannot be cached is the host's failure, not the scenario's.
+                          try {
                               fs::create_directories(file.parent_path());
                               save_truth(file, result.truth);
                               write_all(fd, "simulated in " + number_text(result.wall_time_s) + " s\n");
                               return 0;
                           } catch (const std::exception& e) {
-                              write_all(fd, e.what());
-                              return 1;
+                              write_all(fd, std::string(kHostFailurePrefix) + e.what());
+                              return kHostFailureExitCode;
                           }
                       },
                       open_fds()),
@@ -237,9 +308,12 @@ private:
                 for (const std::string& line : it->child.take_lines()) {
                     std::size_t index = 0;
                     RunStatus status = RunStatus::ok;
+                    std::string failure;
                     if (parse_done_line(line, index, status)) {
                         it->reported.insert(index);
                         finished_run(index, status, "");
+                    } else if (parse_host_failure_line(line, index, failure) && host_failure_.empty()) {
+                        host_failure_ = run_label(plan_.runs[index]) + ": " + failure;
                     }
                 }
             }
@@ -259,6 +333,13 @@ private:
     void truth_finished(std::size_t s, const ChildOutcome& outcome) {
         TruthState& state = truths_[s];
         const std::string name = plan_.scenarios[s].name;
+        if (outcome.kind == ChildOutcome::Kind::exited && outcome.exit_code == kHostFailureExitCode) {
+            std::string reason = outcome.output;
+            if (reason.rfind(kHostFailurePrefix, 0) == 0) reason = reason.substr(kHostFailurePrefix.size());
+            if (host_failure_.empty())
+                host_failure_ = "the truth of scenario '" + name + "' could not be cached: " + reason;
+            return;
+        }
         if (outcome.succeeded()) {
             if (auto loaded = load_truth(state.cache_file)) {
                 state.truth = std::move(*loaded);
@@ -267,8 +348,10 @@ private:
                 truth_ready(s);
                 return;
             }
-            state.error = "the simulated truth of scenario '" + name + "' could not be read back from " +
-                          state.cache_file.string();
+            if (host_failure_.empty())
+                host_failure_ = "the simulated truth of scenario '" + name + "' could not be read back from " +
+                                state.cache_file.string();
+            return;
         } else {
             std::string reason = outcome.output;
             while (!reason.empty() && reason.back() == '\n') reason.pop_back();
@@ -291,6 +374,14 @@ private:
     }
 
     void cell_finished(const Running& r, const ChildOutcome& outcome) {
+        // A worker stopped by a host failure (or a stop signal) leaves its unfinished runs
+        // without a result, for --resume: they did not fail, the host did.
+        if (outcome.kind == ChildOutcome::Kind::exited && outcome.exit_code == kHostFailureExitCode) {
+            if (host_failure_.empty())
+                host_failure_ = "a cell's worker process met a host failure: " + outcome.output;
+            return;
+        }
+        if (g_stop_signal != 0) return;
         // Runs the worker did not report: their result file may exist (the report line was
         // lost), otherwise the worker itself died and they are recorded as crashed.
         for (std::size_t index : pending_by_cell_[r.index]) {
@@ -338,6 +429,7 @@ private:
     std::list<Running> running_;
     std::vector<int> inherited_fds_;
     std::size_t executed_ = 0;
+    std::string host_failure_;  // the first host failure met; then nothing more starts
 };
 
 Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& plan,
@@ -382,43 +474,29 @@ Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& pl
 
 }  // namespace
 
-MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
-    const BuildAndHost facts = build_and_host();
-    Matrix matrix = load_matrix(options.matrix_file);
-    if (options.memory_limit_mib) matrix.memory_limit_mib = *options.memory_limit_mib;
-    if (options.cpu_time_limit_s) matrix.cpu_time_limit_s = *options.cpu_time_limit_s;
-    const auto folders = plugin_search_path(options.plugin_folders);
-    const PluginCatalog catalog = PluginCatalog::discover(folders, options.catalog);
-    for (const auto& refused : catalog.refused())
-        spdlog::warn("plugin file refused: {}: {}", refused.file.string(), refused.reason);
-    const MatrixPlan plan = make_plan(matrix, catalog, folders);
+namespace {
 
-    MatrixRunSummary summary;
-    // Absolute before any plugin runs: a plugin that calls chdir() cannot move the results.
-    summary.output_dir = fs::absolute(options.output_dir.empty() ? fs::path("results") / matrix.name
-                                                                 : options.output_dir);
+// Whether a result found on disk is kept on resume; otherwise the reason to run it again.
+std::string reason_to_run_again(const MatrixRunOptions& options, const fs::path& dir,
+                                const PlannedRun& run, const std::vector<RunRow>& rows) {
+    const RunStatus status = rows.front().status;
+    if (options.retry_failed && (status == RunStatus::crashed || status == RunStatus::timeout))
+        return "its recorded status is " + std::string(run_status_name(status)) + " (--retry-failed)";
+    if (run.keep_estimates && status == RunStatus::ok) return kept_estimates_problem(dir, run);
+    return "";
+}
+
+MatrixRunSummary run_matrix_in_folder(const MatrixRunOptions& options, const MatrixPlan& plan,
+                                      const BuildAndHost& facts, MatrixRunSummary& summary,
+                                      const fs::path& cache_dir, std::size_t jobs,
+                                      std::chrono::steady_clock::time_point start) {
     const fs::path& dir = summary.output_dir;
-    const fs::path cache_dir = fs::absolute(options.cache_dir.empty() ? run_folder::default_cache_dir(dir)
-                                                                      : options.cache_dir);
-    const std::size_t jobs = options.jobs > 0 ? options.jobs
-                                              : std::max<std::size_t>(1, std::thread::hardware_concurrency());
-    if (options.truth_only) {
-        std::set<std::size_t> scenarios;
-        for (const PlannedRun& run : plan.runs)
-            if (options.shard.contains_cell(run.cell)) scenarios.insert(plan.cell_of(run).scenario);
-        ProgressReporter progress(0, 0, options.progress_bar);
-        Scheduler scheduler(plan, dir, cache_dir, jobs, progress, {}, {});
-        scheduler.request_truths(scenarios);
-        scheduler.run();
-        progress.finish();
-        summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return summary;
-    }
+    const Matrix& matrix = plan.matrix;
     const FolderLock lock(dir);
-    prepare_folder(options, plan, dir, plan_csv_text(plan.runs));
+    prepare_folder(options, plan, dir, cache_dir, plan_csv_text(plan.runs), run_settings_text(plan));
 
-    // This shard's runs, those already done, and what the rest needs.
+    // This shard's runs, those already done, and what the rest needs. A result file that is
+    // damaged (it does not match its end record), or whose kept estimates are, is run again.
     std::vector<bool> expected(plan.runs.size(), false);
     std::map<std::size_t, std::vector<std::size_t>> pending_by_cell;
     std::set<std::size_t> scenarios_with_work, kept_scenarios;
@@ -434,10 +512,16 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
         } catch (const RunFolderError& e) {
             spdlog::warn("{}; running it again", e.what());
             fs::remove(run_folder::run_result_file(dir, run.run_id));
+            ++summary.runs_damaged;
         }
         if (existing) {
-            ++summary.runs_already_done;
-            continue;
+            const std::string again = reason_to_run_again(options, dir, run, *existing);
+            if (again.empty()) {
+                ++summary.runs_already_done;
+                continue;
+            }
+            spdlog::warn("{}: {}; running it again", run_folder::run_result_file(dir, run.run_id).string(), again);
+            fs::remove(run_folder::run_result_file(dir, run.run_id));
         }
         pending_by_cell[run.cell].push_back(run.index);
         scenarios_with_work.insert(scenario);
@@ -463,12 +547,19 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     {
         Scheduler scheduler(plan, dir, cache_dir, jobs, progress, pending_by_cell, kept_scenarios);
         scheduler.close_in_workers(lock.fd());
-        scheduler.request_truths(truths_needed);
-        scheduler.run();
+        try {
+            scheduler.request_truths(truths_needed);
+            scheduler.run();
+        } catch (...) {
+            summary.runs_executed = scheduler.executed();
+            progress.finish();
+            remove_leftovers(dir, cache_dir);
+            throw;
+        }
         summary.runs_executed = scheduler.executed();
     }
     progress.finish();
-    remove_temporary_files(dir);
+    remove_leftovers(dir, cache_dir);
 
     summary.aggregation = aggregate_results(plan.runs, expected, {dir}, dir);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -478,7 +569,75 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     provenance.runs_by_status = summary.aggregation.by_status;
     provenance.wall_time_s = summary.wall_time_s;
     write_provenance_json(run_folder::provenance_json(dir), provenance);
+    remove_leftovers(dir, cache_dir);
     return summary;
+}
+
+}  // namespace
+
+MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const BuildAndHost facts = build_and_host();
+    Matrix matrix = load_matrix(options.matrix_file);
+    if (options.memory_limit_mib) matrix.memory_limit_mib = *options.memory_limit_mib;
+    if (options.cpu_time_limit_s) matrix.cpu_time_limit_s = *options.cpu_time_limit_s;
+    const auto folders = plugin_search_path(options.plugin_folders);
+    const PluginCatalog catalog = PluginCatalog::discover(folders, options.catalog);
+    for (const auto& refused : catalog.refused())
+        spdlog::warn("plugin file refused: {}: {}", refused.file.string(), refused.reason);
+    const MatrixPlan plan = make_plan(matrix, catalog, folders);
+
+    MatrixRunSummary summary;
+    // Absolute before any plugin runs: a plugin that calls chdir() cannot move the results.
+    summary.output_dir = fs::absolute(options.output_dir.empty() ? fs::path("results") / matrix.name
+                                                                 : options.output_dir);
+    const fs::path& dir = summary.output_dir;
+    const fs::path cache_dir = fs::absolute(options.cache_dir.empty() ? run_folder::default_cache_dir(dir)
+                                                                      : options.cache_dir);
+    const std::size_t jobs = options.jobs > 0 ? options.jobs
+                                              : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    const StopSignals stop_signals;
+    // Writing the folder and the cache, and starting workers, fail only because of the host:
+    // such a failure is no run's result; it stops the run, which --resume then finishes.
+    try {
+        if (options.truth_only) {
+            std::set<std::size_t> scenarios;
+            for (const PlannedRun& run : plan.runs)
+                if (options.shard.contains_cell(run.cell)) scenarios.insert(plan.cell_of(run).scenario);
+            ProgressReporter progress(0, 0, options.progress_bar);
+            Scheduler scheduler(plan, dir, cache_dir, jobs, progress, {}, {});
+            scheduler.request_truths(scenarios);
+            scheduler.run();
+            progress.finish();
+            remove_temporary_files(cache_dir, TemporaryFileOwners::dead_on_this_host);
+            summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return summary;
+        }
+        return run_matrix_in_folder(options, plan, facts, summary, cache_dir, jobs, start);
+    } catch (const RunInterrupted& e) {
+        const std::size_t done = summary.runs_already_done + summary.runs_executed;
+        throw RunInterrupted(
+            e.signal, std::string("stopped by ") + (e.signal == SIGINT ? "SIGINT" : "SIGTERM") + ": " +
+                          std::to_string(done) + " of the " + std::to_string(summary.runs_in_shard) +
+                          " runs of this shard have a result in " + dir.string() + " (" +
+                          std::to_string(summary.runs_executed) + " of them from this session); "
+                          "the other runs start again with: " + resume_command(options, dir));
+    } catch (const HostError& e) {
+        throw HostError(std::string("host failure, the run stopped: ") + e.what() +
+                        ". No run was recorded as failed because of it; once the cause is fixed "
+                        "(e.g. space freed), finish with: " + resume_command(options, dir));
+    } catch (const ReportWriteError& e) {
+        throw HostError(std::string("host failure, the run stopped: ") + e.what() +
+                        ". Once the cause is fixed (e.g. space freed), finish with: " +
+                        resume_command(options, dir));
+    } catch (const fs::filesystem_error& e) {
+        throw HostError(std::string("host failure, the run stopped: ") + e.what() +
+                        ". Once the cause is fixed, finish with: " + resume_command(options, dir));
+    } catch (const std::system_error& e) {
+        throw HostError(std::string("host failure, the run stopped (cannot create a worker "
+                                    "process?): ") + e.what() +
+                        ". Once the cause is fixed, finish with: " + resume_command(options, dir));
+    }
 }
 
 }  // namespace estbench

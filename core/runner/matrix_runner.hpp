@@ -8,6 +8,7 @@
 #include "matrix/shard.hpp"
 #include "plugin_host/plugin_catalog.hpp"
 #include "runner/aggregation.hpp"
+#include "runner/host_failure.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -30,6 +31,7 @@ struct MatrixRunOptions {
     std::size_t jobs = 0;              // parallel worker processes; 0: the number of logical CPUs
     Shard shard;                       // 1/1: the whole matrix
     bool resume = false;               // finish a run folder that already holds a run
+    bool retry_failed = false;         // with resume: run crashed and timed-out runs again
     std::vector<std::filesystem::path> plugin_folders;  // searched first
     CatalogOptions catalog;            // scan limit and --plugin ID=PATH choices
     // Override the matrix's limits.memory_mib and limits.cpu_time_s (--memory-limit, --cpu-limit).
@@ -47,13 +49,16 @@ struct MatrixRunSummary {
     std::filesystem::path output_dir;
     std::size_t runs_in_shard = 0;
     std::size_t runs_already_done = 0;  // found on disk (resume)
+    std::size_t runs_damaged = 0;       // result files found damaged (resume), run again
     std::size_t runs_executed = 0;
     AggregationSummary aggregation;
     double wall_time_s = 0.0;
 };
 
 // Throws MatrixError for a bad matrix or scenario, RunnerError for a folder it may not use,
-// ReportWriteError when the folder cannot be written. Failing runs never throw.
+// HostError when the host fails (the folder or the cache cannot be written, a worker cannot
+// be created: the run stops there, and --resume finishes it), RunInterrupted at SIGINT or
+// SIGTERM (its what() says where it stopped and how to resume). Failing runs never throw.
 MatrixRunSummary run_matrix(const MatrixRunOptions& options);
 
 }  // namespace estbench

@@ -108,7 +108,7 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
     if (run.keep_estimates) {
         const auto file = run_folder::estimates_dir(in.output_dir) /
                           run_folder::kept_estimates_name(run.run_id);
-        write_estimates_csv(file, slice_window(estimation.estimates, in.keep_window));
+        write_kept_estimates_csv(file, slice_window(estimation.estimates, in.keep_window));
     }
     return rows;
 }

@@ -29,6 +29,7 @@ struct RunInputs {
 };
 
 // Rows of runs.csv for the run (one per joint), with status ok, error or invalid_output.
+// Throws ReportWriteError when the kept estimates cannot be written: the host's failure.
 std::vector<RunRow> execute_run(const RunInputs& inputs);
 
 // One row per joint, every metric empty: a run that produced no scores.

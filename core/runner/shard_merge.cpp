@@ -3,14 +3,17 @@
 #include "matrix/shard.hpp"
 #include "report/atomic_file.hpp"
 #include "report/provenance_json.hpp"
+#include "results/end_record.hpp"
 #include "results/run_folder.hpp"
 #include "results/run_folder_reader.hpp"
 #include "runner/folder_lock.hpp"
 #include "runner/host_facts.hpp"
+#include "runner/aggregation.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <system_error>
 
@@ -64,7 +67,14 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
     const std::vector<PlannedRun> plan = read_plan(first_plan);
     std::vector<bool> expected(plan.size(), false);
     std::vector<std::string> shards;
+    std::map<std::string, fs::path> folder_of_shard;
+    std::vector<fs::path> seen_folders;
     for (const fs::path& source : options.sources) {
+        for (const fs::path& seen : seen_folders)
+            if (fs::equivalent(seen, source, error))
+                throw RunFolderError("the run folder " + source.string() + " is given twice" +
+                                     (seen.string() == source.string() ? "" : " (also as " + seen.string() + ")"));
+        seen_folders.push_back(source);
         const fs::path plan_file = run_folder::plan_file(source);
         if (!fs::exists(plan_file, error))
             throw RunFolderError(source.string() + " is not a run folder of `estbench run` (it has no plan.csv)");
@@ -74,6 +84,10 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
                                  "scenarios and plugins)");
         const Shard shard = shard_of(source);
         shards.push_back(shard.text());
+        if (auto [it, inserted] = folder_of_shard.emplace(shard.text(), source); !inserted)
+            throw RunFolderError("duplicate shard: " + it->second.string() + " and " + source.string() +
+                                 " both hold shard " + shard.text() +
+                                 " of the matrix (give each shard's folder once)");
         for (const PlannedRun& run : plan)
             if (shard.contains_cell(run.cell)) expected[run.index] = true;
     }
@@ -86,16 +100,25 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
     const fs::path matrix_copy = run_folder::matrix_copy(options.sources.front());
     if (fs::exists(matrix_copy, error)) copy_atomically(matrix_copy, run_folder::matrix_copy(out));
     if (covers_all) write_file_atomically(run_folder::shard_file(out), "1/1\n");
+    // Every source file is checked against its end record before anything is copied, so that a
+    // damaged file is named where it is and no table is made from fewer rows.
+    std::vector<std::pair<fs::path, fs::path>> copies;
+    std::vector<std::string> damaged;
     for (const PlannedRun& run : plan) {
         if (!expected[run.index]) continue;
         for (const fs::path& source : options.sources) {
             const fs::path file = run_folder::run_result_file(source, run.run_id);
             if (fs::is_regular_file(file, error)) {
-                copy_atomically(file, run_folder::run_result_file(out, run.run_id));
+                if (const EndRecordCheck whole = check_end_record_file(file); !whole.ok())
+                    damaged.push_back(file.string() + ": damaged result file: " + whole.problem);
+                else
+                    copies.emplace_back(file, run_folder::run_result_file(out, run.run_id));
                 break;
             }
         }
     }
+    if (!damaged.empty()) throw DamagedFilesError(damaged);
+    for (const auto& [from, to] : copies) copy_atomically(from, to);
 
     MergeSummary summary;
     summary.coverage = covers_all ? "1/1" : "partial";

@@ -23,8 +23,10 @@ struct MergeSummary {
     std::vector<std::string> shards;   // each source's shard, "I/N"
 };
 
-// Throws RunFolderError when a source is not a run folder or the plans differ (not shards of
-// one matrix), ReportWriteError when the output cannot be written. Missing runs are not an
+// Throws RunFolderError when a source is not a run folder, is given twice, holds the same shard
+// as another source, or the plans differ (not shards of one matrix); DamagedFilesError naming
+// every damaged result or kept-estimates file (nothing is merged then); ReportWriteError when
+// the output cannot be written. Missing runs are not an
 // error here: see MergeSummary.
 MergeSummary merge_run_folders(const MergeOptions& options);
 

@@ -34,11 +34,14 @@ bool get_doubles(std::ifstream& in, std::vector<double>& values, std::uint64_t c
 
 }  // namespace
 
+std::string truth_code_version() { return ESTBENCH_TRUTH_CODE_SHA256; }
+
 std::filesystem::path truth_cache_file(const std::filesystem::path& cache_dir,
                                        const std::string& scenario_content_hash,
                                        double truth_rate_hz) {
     const std::string key = "estbench-truth-cache-v" + std::to_string(kFormatVersion) + "\n" +
-                            scenario_content_hash + "\n" + number_text(truth_rate_hz) + "\n";
+                            scenario_content_hash + "\n" + number_text(truth_rate_hz) + "\n" +
+                            truth_code_version() + "\n";
     return cache_dir / ("truth-" + sha256_hex(key).substr(0, 16) + ".bin");
 }
 

@@ -12,8 +12,12 @@
 
 namespace estbench {
 
+// SHA-256 of the source files that make a truth (core/sim, robot, trajectory, scenario), taken
+// at configure time: part of the cache key, so that a changed simulator simulates again.
+std::string truth_code_version();
+
 // The cache file for a scenario: <cache_dir>/truth-<first 16 hex digits of
-// sha256(content hash, truth rate, format version)>.bin
+// sha256(format version, content hash, truth rate, truth_code_version())>.bin
 std::filesystem::path truth_cache_file(const std::filesystem::path& cache_dir,
                                        const std::string& scenario_content_hash,
                                        double truth_rate_hz);

@@ -83,6 +83,8 @@ def read_table(path, required, numeric=(), what="", integer=()):
             line = reader.line_num
             if not record or (len(record) == 1 and record[0].strip() == ""):
                 continue  # a blank line, e.g. at the end of the file
+            if record[0].startswith("#end"):
+                break  # the end record of a per-run file (docs/running-a-matrix.md), checked by estbench
             if len(record) != len(header):
                 raise RunFolderError(
                     f"{path}:{line}: {len(record)} cells, but the header has {len(header)}"

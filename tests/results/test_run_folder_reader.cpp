@@ -1,5 +1,6 @@
 // Reading back plan.csv and run result files: exact round trip of what the report layer
 // writes, and errors that name the file, line and column.
+#include "report/atomic_file.hpp"
 #include "report/plan_csv.hpp"
 #include "report/runs_csv.hpp"
 #include "results/run_folder.hpp"
@@ -98,11 +99,14 @@ TEST(RunFolderReader, ResultOfAnotherRunIsRefused) {
     row.rate_hz = 50;
     row.sensor = "paper";
     row.seed = 1;
-    write_runs_csv(run_folder::run_result_file(dir, run.run_id), {row});
+    write_file_atomically(run_folder::run_result_file(dir, run.run_id), run_result_text({row}));
     EXPECT_THROW(read_run_result(dir, run), RunFolderError);
     row.params = "q=1";
-    write_runs_csv(run_folder::run_result_file(dir, run.run_id), {row});
+    write_file_atomically(run_folder::run_result_file(dir, run.run_id), run_result_text({row}));
     EXPECT_EQ(read_run_result(dir, run)->size(), 1u);
+    // Without its end record (an old or cut file) the result is refused.
+    write_runs_csv(run_folder::run_result_file(dir, run.run_id), {row});
+    EXPECT_THROW(read_run_result(dir, run), RunFolderError);
 }
 
 }  // namespace

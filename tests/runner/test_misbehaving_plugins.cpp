@@ -19,7 +19,7 @@ TEST(MisbehavingPlugins, EveryFailureIsAStatusAndEveryGoodResultIsThere) {
     const auto out = dir / "run";
     const CliResult run = run_cli("run " + shell_quoted(kFixtures / "misbehaving_matrix.yaml") + " -o " +
                                   shell_quoted(out) + " --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR));
-    ASSERT_EQ(run.exit_status, 0) << run.output;
+    ASSERT_EQ(run.exit_status, 2) << run.output;  // finished, some runs failed
 
     const std::vector<RunRow> rows = read_run_rows(out / "runs.csv");
     ASSERT_EQ(rows.size(), 7u * 2u * 6u);  // 7 configurations x 2 seeds x 6 joints
