@@ -1,6 +1,6 @@
 // leaderboard.csv: per scenario x rate x sensor, estimator configurations ranked by mean
 // velocity RMSE, causal and non-causal apart. Columns: the schema's list
-// (notes/run-folder-schema.md), then the remaining confidence intervals, the max-abs and NEES
+// (docs/running-a-matrix.md, "The run folder schema"), then the remaining confidence intervals, the max-abs and NEES
 // means, sample counts and the other timing figures. ns_* columns are host-dependent.
 #pragma once
 

@@ -1,5 +1,5 @@
 // runs.csv: one row per estimator configuration x scenario x rate x sensor x seed x joint.
-// The header is fixed (notes/run-folder-schema.md; a golden test checks it). A run's own
+// The header is fixed (docs/running-a-matrix.md, "The run folder schema"; a golden test checks it). A run's own
 // result file (runs/<id>.csv) has the same header, so runs.csv is their concatenation.
 #pragma once
 

@@ -9,8 +9,8 @@
 namespace estbench {
 
 std::string end_record(std::string_view body, std::size_t rows) {
-    return std::string(kEndRecordTag) + "rows=" + std::to_string(rows) + ",sha256=" +
-           sha256_hex(body) + "\n";
+    const std::string head = std::string(kEndRecordTag) + "rows=" + std::to_string(rows) + ",sha256=";
+    return head + sha256_hex(std::string(body) + head) + "\n";
 }
 
 std::string with_end_record(std::string body, std::size_t rows) {
@@ -50,7 +50,8 @@ EndRecordCheck check_end_record(std::string_view text) {
         return check;
     }
     check.body_bytes = start;
-    if (sha256_hex(text.substr(0, start)) != digest)
+    const std::size_t digest_offset = start + kEndRecordTag.size() + digest_at + kDigest.size();
+    if (sha256_hex(text.substr(0, digest_offset)) != digest)
         check.problem = "its content does not match the SHA-256 of its end record (a byte was "
                         "changed, added or removed)";
     return check;

@@ -1,7 +1,8 @@
 // The end record that lets a per-run file (runs/<id>.csv, estimates/<id>.csv) prove it is
 // whole. Its last line is
 //   #end,rows=<data rows>,sha256=<64 hex digits>
-// where the digest covers every byte before that line. A file cut anywhere, or with any byte
+// where the digest covers every byte before it: the whole file up to the end record, and the
+// record's own "#end,rows=<N>,sha256=" (so that the row count cannot change unnoticed either). A file cut anywhere, or with any byte
 // changed, added or removed, no longer matches its end record (or has none), so a reader can
 // refuse it instead of using fewer rows or a shortened number.
 #pragma once

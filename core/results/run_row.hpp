@@ -57,7 +57,7 @@ struct MetricColumn {
     MetricColumn { #field, [](const RunRow& r) { return r.field; }, \
                    [](RunRow& r, double v) { r.field = v; }, true }
 
-// In runs.csv order (see docs/running-a-matrix.md and notes/run-folder-schema.md).
+// In runs.csv order (see docs/running-a-matrix.md, "The run folder schema").
 inline const std::array<MetricColumn, 17>& metric_columns() {
     static const std::array<MetricColumn, 17> columns{
         ESTBENCH_SCORE_COLUMN(vel_rmse),          ESTBENCH_SCORE_COLUMN(acc_rmse),

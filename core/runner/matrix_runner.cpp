@@ -210,6 +210,7 @@ public:
             wait_and_collect();
             progress_.tick();
         }
+        if (!host_failure_.empty()) throw HostError(host_failure_);
         if (g_stop_signal != 0) throw RunInterrupted(g_stop_signal, "");
     }
 

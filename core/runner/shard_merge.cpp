@@ -100,24 +100,20 @@ MergeSummary merge_run_folders(const MergeOptions& options) {
     const fs::path matrix_copy = run_folder::matrix_copy(options.sources.front());
     if (fs::exists(matrix_copy, error)) copy_atomically(matrix_copy, run_folder::matrix_copy(out));
     if (covers_all) write_file_atomically(run_folder::shard_file(out), "1/1\n");
-    // Every source file is checked against its end record before anything is copied, so that a
-    // damaged file is named where it is and no table is made from fewer rows.
+    // A damaged source file is not copied: the aggregation then finds it where it is, and names
+    // it with every other damaged file (kept estimates too) instead of making fewer rows.
     std::vector<std::pair<fs::path, fs::path>> copies;
-    std::vector<std::string> damaged;
     for (const PlannedRun& run : plan) {
         if (!expected[run.index]) continue;
         for (const fs::path& source : options.sources) {
             const fs::path file = run_folder::run_result_file(source, run.run_id);
             if (fs::is_regular_file(file, error)) {
-                if (const EndRecordCheck whole = check_end_record_file(file); !whole.ok())
-                    damaged.push_back(file.string() + ": damaged result file: " + whole.problem);
-                else
+                if (check_end_record_file(file).ok())
                     copies.emplace_back(file, run_folder::run_result_file(out, run.run_id));
                 break;
             }
         }
     }
-    if (!damaged.empty()) throw DamagedFilesError(damaged);
     for (const auto& [from, to] : copies) copy_atomically(from, to);
 
     MergeSummary summary;

@@ -53,6 +53,24 @@ TEST(RunIdentity, EveryFieldChangesTheId) {
     EXPECT_TRUE(changed([](RunIdentity& i) { i.seed = 2; }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.scoring.warmup_s = 0.5; }));
     EXPECT_TRUE(changed([](RunIdentity& i) { i.scoring.delay_search_max_s = 0.2; }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.limits = "timeout_s=30;memory_mib=8192;cpu_time_s=none"; }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.limits = "timeout_s=10;memory_mib=8192;cpu_time_s=none"; }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.keep = "window_s=0,2.5"; }));
+    EXPECT_TRUE(changed([](RunIdentity& i) { i.keep = "window_s=0,1"; }));
+}
+
+TEST(RunIdentity, LimitsAndKeepWindowTextsHoldEveryValue) {
+    Matrix m;
+    m.timeout_s = 30;
+    m.memory_limit_mib = 512;
+    EXPECT_EQ(limits_identity_text(m), "timeout_s=30;memory_mib=512;cpu_time_s=none");
+    m.cpu_time_limit_s = 2.5;
+    EXPECT_EQ(limits_identity_text(m), "timeout_s=30;memory_mib=512;cpu_time_s=2.5");
+    KeepRule keep;
+    keep.window_begin_s = 0.25;
+    keep.window_end_s = 1;
+    EXPECT_EQ(keep_identity_text(keep, true), "window_s=0.25,1");
+    EXPECT_EQ(keep_identity_text(keep, false), "");  // a run that keeps nothing: no window in its id
 }
 
 TEST(RunIdentity, SensorTextHoldsEveryField) {

@@ -1,4 +1,4 @@
-// runs.csv: the golden header of notes/run-folder-schema.md, and cells that stay one field.
+// runs.csv: the golden header of docs/running-a-matrix.md, "The run folder schema", and cells that stay one field.
 #include "report/runs_csv.hpp"
 
 #include <gtest/gtest.h>

@@ -49,6 +49,22 @@ TEST(ShardMerge, MergedShardsEqualTheWholeRun) {
     EXPECT_EQ(partial.exit_status, 3) << partial.output;
     EXPECT_NE(partial.output.find("shards 1/3, 3/3 only"), std::string::npos) << partial.output;
     EXPECT_TRUE(std::filesystem::exists(dir / "partial" / "leaderboard.csv"));
+
+    // A shard given twice, as the same folder or as a copy, is named and nothing is merged.
+    const CliResult twice = run_cli("leaderboard " + shell_quoted(dir / "shard1") + " " + shell_quoted(dir / "shard1") +
+                                    " " + shell_quoted(dir / "shard2") + " -o " + shell_quoted(dir / "twice"));
+    EXPECT_EQ(twice.exit_status, 1) << twice.output;
+    EXPECT_NE(twice.output.find("shard1 is given twice"), std::string::npos) << twice.output;
+    std::filesystem::copy(dir / "shard2", dir / "shard2_copy", std::filesystem::copy_options::recursive);
+    std::filesystem::remove(dir / "shard2_copy" / ".lock");
+    const CliResult duplicate = run_cli("leaderboard " + shell_quoted(dir / "shard1") + " " + shell_quoted(dir / "shard2") +
+                                        " " + shell_quoted(dir / "shard2_copy") + " " + shell_quoted(dir / "shard3") +
+                                        " -o " + shell_quoted(dir / "duplicate"));
+    EXPECT_EQ(duplicate.exit_status, 1) << duplicate.output;
+    EXPECT_NE(duplicate.output.find("duplicate shard: " + (dir / "shard2").string() + " and " +
+                                    (dir / "shard2_copy").string() + " both hold shard 2/3"),
+              std::string::npos) << duplicate.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "duplicate" / "runs.csv"));
 }
 
 }  // namespace
