@@ -228,7 +228,7 @@ TEST(HostilePlugins, RunRecordsEveryMisbehaviourAndTheGoodResultsAreUnchanged) {
         dirs += dir_of(name);
     const auto matrix = dir.write("hostile.yaml", matrix_text("hostile", kGood + bad));
     const Result r = estbench(dir, "run hostile.yaml -o out -j 2 --scan-timeout 1 --cache-dir cache" + dirs);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(r.exit_code, 2) << r.err;  // finished; the hostile runs failed
     EXPECT_LT(r.wall_s, 300.0);
     for (const char* name : {"load_crash", "load_exit", "load_hang", "unload_crash", "duplicate_parameters"})
         EXPECT_TRUE(contains(r.err, "[warning] plugin file refused: " +
@@ -282,7 +282,7 @@ TEST(HostilePlugins, RunStopsARunawayAllocationAtTheMemoryLimit) {
                                           "  timeout_s: 120\n"));
     // The matrix says nothing of memory: --memory-limit sets it (the default is 8192 MiB).
     const Result r = estbench(dir, "run runaway.yaml -o out --memory-limit 512" + dir_of("misbehaves"));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(r.exit_code, 2) << r.err;  // finished; the runaway run failed
     const auto rows = testing::rows_without_timing(dir / "out" / "runs.csv");
     const std::size_t estimator = testing::column(rows, "estimator"), status = testing::column(rows, "status"),
                       message = testing::column(rows, "message");

@@ -35,7 +35,8 @@ def run_matrix(test, matrix, *extra):
     folder = os.path.join(parent, os.path.splitext(matrix)[0])
     result = subprocess.run([cli, "run", os.path.join(MATRIX_DIR, matrix), "-o", folder,
                              "--jobs", "2", *extra], capture_output=True, text=True, timeout=180)
-    if result.returncode != 0:
+    # 2: the run finished and some runs failed (the misbehaving matrix's point).
+    if result.returncode not in (0, 2):
         raise AssertionError(f"estbench run {matrix} failed ({result.returncode}):\n"
                              f"{result.stderr[-3000:]}")
     return folder

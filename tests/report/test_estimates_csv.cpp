@@ -2,6 +2,7 @@
 // same doubles, and the same bytes for the same estimates.
 #include "report/estimates_csv.hpp"
 #include "report/number_text.hpp"
+#include "results/end_record.hpp"
 #include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -77,6 +78,23 @@ TEST(EstimatesCsv, TheSameEstimatesGiveTheSameBytesAndLargeFilesAreComplete) {
     EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 60001);
     const std::string last_line = a.substr(a.rfind('\n', a.size() - 2) + 1);
     EXPECT_EQ(last_line.rfind(number_text(s.time_s.back()) + ",", 0), 0u) << last_line;
+}
+
+// A run folder's kept estimates: the same bytes as the estimates CSV, then an end record that
+// counts the samples and that a cut file no longer matches.
+TEST(EstimatesCsv, KeptEstimatesAreTheSameRowsFollowedByTheirEndRecord) {
+    ScratchDir dir;
+    const KinematicSeries s = two_joints(true);
+    write_estimates_csv(dir / "plain.csv", s);
+    write_kept_estimates_csv(dir / "kept.csv", s);
+    const std::string plain = read_text(dir / "plain.csv");
+    const std::string kept = read_text(dir / "kept.csv");
+    ASSERT_EQ(kept.compare(0, plain.size(), plain), 0);
+    EXPECT_EQ(kept.substr(plain.size()), end_record(plain, s.sample_count()));
+    const EndRecordCheck check = check_end_record(kept);
+    EXPECT_TRUE(check.ok()) << check.problem;
+    EXPECT_EQ(check.rows, s.sample_count());
+    EXPECT_FALSE(check_end_record(kept.substr(0, kept.size() / 2)).ok());
 }
 
 TEST(EstimatesCsv, RefusesMatricesThatDoNotMatchTheTimes) {

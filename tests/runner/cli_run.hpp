@@ -37,13 +37,14 @@ inline CliResult run_cli(const std::string& arguments) {
 inline std::string shell_quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 // A CSV file's rows as fields, without the columns whose header starts with "ns_" (the
-// host-dependent timing columns).
+// host-dependent timing columns) and without a per-run file's end record ("#end,...").
 inline std::vector<std::vector<std::string>> rows_without_timing(const std::filesystem::path& file) {
     CsvRows csv(file);
     std::vector<std::string_view> fields;
     std::vector<bool> keep;
     std::vector<std::vector<std::string>> rows;
     while (csv.next(fields)) {
+        if (!fields.empty() && fields[0].substr(0, 4) == "#end") continue;
         if (keep.empty())
             for (auto f : fields) keep.push_back(f.rfind("ns_", 0) != 0);
         std::vector<std::string> row;

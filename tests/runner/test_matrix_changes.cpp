@@ -58,7 +58,7 @@ TEST(MatrixChanges, ANewTimeoutOrKeepWindowIsNamedAndItsRunsRunAgain) {
     std::size_t kept = 0;
     while (index.next(fields)) {
         const auto rows = rows_without_timing(out / "estimates" / std::string(fields[6]));
-        const std::string& last_time = rows[rows.size() - 2][0];  // the row before the end record
+        const std::string& last_time = rows.back()[0];
         EXPECT_LE(std::stod(last_time), 0.3) << fields[6];
         ++kept;
     }

@@ -53,14 +53,14 @@ TEST(RunFolderRules, OneProcessAtATimePerFolder) {
                                      " --resume --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR));
     int status = 0;
     ::waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);  // finished; its one run timed out
     EXPECT_EQ(second.exit_status, 1) << second.output;
     EXPECT_NE(second.output.find("is in use by another estbench process (pid " + std::to_string(pid) + ")"),
               std::string::npos)
         << second.output;
     // Once the first has finished, the folder is free again.
     EXPECT_EQ(run_cli("run " + shell_quoted(matrix) + " -o " + shell_quoted(dir / "out") +
-                      " --resume --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR)).exit_status, 0);
+                      " --resume --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR)).exit_status, 2);
 }
 
 TEST(RunFolderRules, MatrixErrorsNameTheFileLineAndKey) {
