@@ -11,6 +11,7 @@
 #include "scenario/scenario.hpp"
 #include "scenario/truth_rate.hpp"
 #include "sensor/sensor_model.hpp"
+#include "yaml/strict_node.hpp"
 
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
@@ -53,16 +54,9 @@ struct MeasureOptions {
 };
 
 SensorModel read_sensor_file(const std::filesystem::path& file) {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(file.string());
-    } catch (const YAML::ParserException& e) {
-        throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                                 ": not valid YAML: " + e.msg);
-    } catch (const YAML::Exception& e) {
-        throw std::runtime_error(file.string() + ": cannot read the sensor file: " + e.what());
-    }
-    SensorModel sensor = parse_sensor_model(root, file.string());
+    // yaml/strict_node.hpp: a missing file with its resolved path, errors "file:line: key: what".
+    const YAML::Node root = load_yaml_file(file, "sensor", nullptr);
+    SensorModel sensor = parse_sensor_model(StrictNode::root(file, root, nullptr));
     if (sensor.name.empty()) sensor.name = file.stem().string();
     return sensor;
 }
@@ -109,7 +103,13 @@ SensorModel compose_sensor(const MeasureOptions& o, const Scenario& scenario) {
     }
     if (*o.drop_probability_option) sensor.drop_probability = o.drop_probability;
     if (*o.drop_burst_option) sensor.drop_burst_mean_samples = o.drop_burst_samples;
-    if (*o.jitter_option) sensor.timestamp_jitter_s = o.jitter_s;
+    if (*o.jitter_option) {
+        sensor.timestamp_jitter_s = o.jitter_s;
+        sensor.jitter_fraction_of_period = 0.0;
+    }
+    if (!sensor.applies_at(o.rate_hz))
+        throw std::runtime_error(sensor.places.rates + ": sensor '" + sensor.name + "' does not apply at " +
+                                 number_text(o.rate_hz) + " Hz (its rates_hz do not include it)");
     validate_sensor_model(sensor, scenario.robot.joint_count(), o.rate_hz);
     return sensor;
 }

@@ -6,6 +6,6 @@ add_library(estbench_matrix STATIC
   shard.cpp
   run_identity.cpp)
 target_include_directories(estbench_matrix PUBLIC ${ESTBENCH_CORE_DIR})
-target_link_libraries(estbench_matrix PUBLIC estbench_series estbench_sensor yaml-cpp
+target_link_libraries(estbench_matrix PUBLIC estbench_series estbench_sensor estbench_yaml yaml-cpp
                                       PRIVATE estbench_hashing)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_matrix)

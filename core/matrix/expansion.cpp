@@ -1,8 +1,17 @@
 #include "matrix/expansion.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 namespace estbench {
+
+namespace {
+std::string rate_text(double rate_hz) {
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, rate_hz);
+    return std::string(text, result.ptr);
+}
+}  // namespace
 
 std::vector<EstimatorConfiguration> expand_estimators(const Matrix& matrix) {
     std::vector<EstimatorConfiguration> configurations;
@@ -29,9 +38,25 @@ std::vector<CellKey> expand_cells(const Matrix& matrix) {
     std::vector<CellKey> cells;
     for (std::size_t s = 0; s < matrix.scenario_files.size(); ++s)
         for (std::size_t r = 0; r < matrix.rates_hz.size(); ++r)
-            for (std::size_t n = 0; n < matrix.sensors.size(); ++n)
+            for (std::size_t n = 0; n < matrix.sensors.size(); ++n) {
+                if (!matrix.sensors[n].applies_at(matrix.rates_hz[r])) continue;  // skipped_combinations
                 for (std::size_t k = 0; k < matrix.seeds.size(); ++k) cells.push_back({s, r, n, k});
+            }
     return cells;
+}
+
+std::vector<std::string> skipped_combinations(const Matrix& matrix) {
+    std::vector<std::string> notes;
+    for (const SensorModel& sensor : matrix.sensors) {
+        std::string skipped, declared;
+        for (double rate : matrix.rates_hz)
+            if (!sensor.applies_at(rate)) skipped += (skipped.empty() ? "" : ", ") + rate_text(rate);
+        if (skipped.empty()) continue;
+        for (double rate : sensor.rates_hz) declared += (declared.empty() ? "" : ", ") + rate_text(rate);
+        notes.push_back("sensor '" + sensor.name + "' skipped at " + skipped + " Hz: it declares rates_hz [" +
+                        declared + "] (" + sensor.places.rates + ")");
+    }
+    return notes;
 }
 
 namespace {

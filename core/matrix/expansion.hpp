@@ -32,8 +32,12 @@ struct CellKey {
     std::size_t seed = 0;
 };
 
-// Scenario-major, then rate, then sensor, seed fastest.
+// Scenario-major, then rate, then sensor, seed fastest. A sensor that declares its rates
+// (SensorModel::rates_hz) has no cells at the other rates.
 std::vector<CellKey> expand_cells(const Matrix& matrix);
+
+// One note per sensor with skipped rates: which, and the declaration that excludes them.
+std::vector<std::string> skipped_combinations(const Matrix& matrix);
 
 // Whether the keep rule asks for this cell's raw estimates.
 bool keeps_estimates(const KeepRule& keep, const std::string& scenario_name, double rate_hz,

@@ -17,7 +17,11 @@ namespace {
 
 std::string read_file_bytes(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw MatrixError(file.string() + ": cannot open the matrix file");
+    if (!in) {
+        std::error_code error;
+        throw MatrixError(file.string() + ": cannot open the matrix file (resolved: " +
+                          std::filesystem::absolute(file, error).lexically_normal().string() + ")");
+    }
     std::ostringstream bytes;
     bytes << in.rdbuf();
     return bytes.str();
@@ -60,18 +64,10 @@ std::vector<SensorModel> read_sensors(const YamlPlace& map) {
     if (!map.node().IsMap() || map.node().size() == 0)
         map.fail("expected a mapping of sensor names to sensor models");
     std::vector<SensorModel> sensors;
-    std::set<std::string> names;
-    for (const auto& entry : map.node()) {
-        const YamlPlace name_place(map.file(), entry.first, map.key());
-        const std::string name = name_place.as_identifier();
-        if (!names.insert(name).second) name_place.fail("sensor '" + name + "' defined twice");
-        const YamlPlace model(map.file(), entry.second, map.key() + "." + name);
-        SensorModel sensor;
-        try {
-            sensor = parse_sensor_model(model.node(), map.file().string() + ": sensors." + name);
-        } catch (const SensorModelError& e) {
-            throw MatrixError(e.what());
-        }
+    for (const StrictNode::Entry& entry : map.entries()) {
+        const std::string name = entry.name.as_identifier();
+        // Errors in the model are MatrixErrors with their own line and key (sensors.name.key).
+        SensorModel sensor = parse_sensor_model(entry.value);
         sensor.name = name;
         sensors.push_back(std::move(sensor));
     }
@@ -190,12 +186,13 @@ KeepRule read_keep(const YamlPlace& place) {
 // A sensor samples the truth at its report times unless it jitters or interpolates (see
 // sensor_model.hpp); then every rate must divide the truth rate.
 void check_rates_divide_truth(const Matrix& matrix, const YamlPlace& rates_place) {
-    const bool any_exact_sensor =
-        std::any_of(matrix.sensors.begin(), matrix.sensors.end(), [](const SensorModel& s) {
-            return s.timestamp_jitter_s == 0.0 && !s.interpolate_truth;
-        });
-    if (!any_exact_sensor) return;
     for (std::size_t i = 0; i < matrix.rates_hz.size(); ++i) {
+        const double rate = matrix.rates_hz[i];
+        const bool any_exact_sensor =
+            std::any_of(matrix.sensors.begin(), matrix.sensors.end(), [rate](const SensorModel& s) {
+                return s.samples_on_report_times() && s.applies_at(rate);
+            });
+        if (!any_exact_sensor) continue;
         const double ratio = matrix.truth_rate_hz / matrix.rates_hz[i];
         if (ratio < 1.0 - 1e-12 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
             std::ostringstream message;
@@ -207,17 +204,23 @@ void check_rates_divide_truth(const Matrix& matrix, const YamlPlace& rates_place
     }
 }
 
+// A sensor's declared rates (rates_hz) must name rates of the matrix; a sensor that applies to
+// none of them would run nothing.
+void check_sensor_rates(const Matrix& matrix) {
+    for (const SensorModel& sensor : matrix.sensors) {
+        if (sensor.rates_hz.empty()) continue;
+        bool any = false;
+        for (double rate : sensor.rates_hz) any = any || std::find(matrix.rates_hz.begin(), matrix.rates_hz.end(), rate) != matrix.rates_hz.end();
+        if (!any)
+            throw MatrixError(sensor.places.rates + ": none of the sensor's rates is in the matrix's rates_hz");
+    }
+}
+
 }  // namespace
 
 Matrix load_matrix(const std::filesystem::path& file) {
     const std::string bytes = read_file_bytes(file);
-    YAML::Node root;
-    try {
-        root = YAML::Load(bytes);
-    } catch (const YAML::Exception& e) {
-        throw MatrixError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                          ": not valid YAML: " + e.msg);
-    }
+    const YAML::Node root = load_yaml_text(bytes, file, raise_matrix_error);
     const YamlPlace top(file, root, "");
     top.require_mapping({"name", "scenarios", "rates_hz", "sensors", "seeds", "estimators",
                          "truth_rate_hz", "scoring", "limits", "keep",
@@ -244,6 +247,7 @@ Matrix load_matrix(const std::filesystem::path& file) {
     }
     matrix.keep = read_keep(top.child("keep"));
     check_rates_divide_truth(matrix, rates_place);
+    check_sensor_rates(matrix);
     return matrix;
 }
 

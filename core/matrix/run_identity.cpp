@@ -34,6 +34,21 @@ std::string sensor_identity_text(const SensorModel& sensor) {
     text += ";drop_burst_mean_samples=" + exact_number_text(sensor.drop_burst_mean_samples);
     text += ";timestamp_jitter_s=" + exact_number_text(sensor.timestamp_jitter_s);
     text += std::string(";interpolate_truth=") + (sensor.interpolate_truth ? "true" : "false");
+    // Later settings only when not their defaults, so that earlier sensors keep their run ids.
+    if (sensor.quantization_rounding == QuantizationRounding::truncate) text += ";quantization_rounding=truncate";
+    if (sensor.jitter_fraction_of_period != 0.0)
+        text += ";jitter_fraction_of_period=" + exact_number_text(sensor.jitter_fraction_of_period);
+    const StampModel& stamp = sensor.stamp;
+    if (stamp.active()) {
+        text += std::string(";stamp_at=") + (stamp.at == StampSource::receipt ? "receipt" : "sample");
+        text += ";stamp_error_s=" + exact_number_text(stamp.error_bound_s);
+        text += ";stamp_delay_s=" + exact_number_text(stamp.delay_s);
+        text += ";stamp_delay_spread_s=" + exact_number_text(stamp.delay_spread_s);
+        text += ";stamp_bunch_probability=" + exact_number_text(stamp.bunch_probability);
+        text += ";stamp_bunch_mean_messages=" + exact_number_text(stamp.bunch_mean_messages);
+        text += ";stamp_min_spacing_s=" + exact_number_text(stamp.min_spacing_s);
+    }
+    // rates_hz is left out: it chooses which cells exist, not what a run measures.
     return text;
 }
 

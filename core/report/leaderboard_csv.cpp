@@ -39,6 +39,14 @@ const std::vector<StatisticColumn>& statistic_columns_after_timing() {
     return columns;
 }
 
+// The still-period metric (docs/metrics.md), after the columns readers already know.
+const std::vector<StatisticColumn>& still_period_columns() {
+    static const std::vector<StatisticColumn> columns{{"vel_rest_rmse", Statistic::mean},
+                                                      {"vel_rest_rmse", Statistic::ci95},
+                                                      {"vel_rest_max_abs", Statistic::mean}};
+    return columns;
+}
+
 std::size_t metric_index(const char* name) {
     const auto& columns = metric_columns();
     for (std::size_t c = 0; c < columns.size(); ++c)
@@ -67,6 +75,8 @@ std::string leaderboard_csv_header() {
     header += ",ns_per_sample_median";
     for (const auto& c : statistic_columns_after_timing()) header += "," + column_name(c);
     header += ",ns_p99_median,ns_max_max,samples";
+    for (const auto& c : still_period_columns()) header += "," + column_name(c);
+    header += ",vel_rest_max_abs_max,rest_samples";
     return header;
 }
 
@@ -94,7 +104,12 @@ std::string leaderboard_csv_text(const std::vector<LeaderboardEntry>& board) {
         text += ',';
         append_csv_number(text, entry.ns_max_max);
         // Seed x joint values behind the velocity RMSE mean.
-        text += ',' + std::to_string(entry.metrics.at(0).count) + '\n';
+        text += ',' + std::to_string(entry.metrics.at(0).count);
+        append_statistics(text, entry, still_period_columns());
+        text += ',';
+        append_csv_number(text, entry.vel_rest_max_abs_max);
+        // Seed x joint values with a still period (a run without rest adds none).
+        text += ',' + std::to_string(entry.metrics.at(metric_index("vel_rest_rmse")).count) + '\n';
     }
     return text;
 }

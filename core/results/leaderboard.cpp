@@ -82,12 +82,13 @@ std::vector<LeaderboardEntry> compute_leaderboard(const std::vector<PlannedRun>&
                 entry->values[c].push_back(columns[c].get(*row));
     }
 
-    std::size_t ns_column = 0, p99_column = 0, max_column = 0;
+    std::size_t ns_column = 0, p99_column = 0, max_column = 0, rest_max_column = 0;
     for (std::size_t c = 0; c < columns.size(); ++c) {
         const std::string name = columns[c].name;
         if (name == "ns_per_sample") ns_column = c;
         if (name == "ns_p99") p99_column = c;
         if (name == "ns_max") max_column = c;
+        if (name == "vel_rest_max_abs") rest_max_column = c;
     }
 
     std::vector<LeaderboardEntry> board;
@@ -99,6 +100,7 @@ std::vector<LeaderboardEntry> compute_leaderboard(const std::vector<PlannedRun>&
             a.entry.ns_per_sample_median = median_of(a.values[ns_column]);
             a.entry.ns_p99_median = median_of(a.values[p99_column]);
             a.entry.ns_max_max = max_of(a.values[max_column]);
+            a.entry.vel_rest_max_abs_max = max_of(a.values[rest_max_column]);
         }
         // Causal first; then ranked by mean velocity RMSE (column 0); unscored last.
         auto score = [](const Accumulator& a) { return a.entry.metrics[0].mean; };

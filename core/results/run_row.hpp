@@ -37,6 +37,7 @@ struct RunRow {
         s.vel_max_abs = s.acc_max_abs = s.vel_delay_s = s.acc_delay_s = nan;
         s.vel_jitter = s.acc_jitter = s.vel_within_3sigma = s.acc_within_3sigma = nan;
         s.vel_nees = s.acc_nees = nan;
+        s.vel_rest_rmse = s.vel_rest_max_abs = nan;
         return s;
     }
 };
@@ -58,8 +59,8 @@ struct MetricColumn {
                    [](RunRow& r, double v) { r.field = v; }, true }
 
 // In runs.csv order (see docs/running-a-matrix.md and notes/run-folder-schema.md).
-inline const std::array<MetricColumn, 17>& metric_columns() {
-    static const std::array<MetricColumn, 17> columns{
+inline const std::array<MetricColumn, 19>& metric_columns() {
+    static const std::array<MetricColumn, 19> columns{
         ESTBENCH_SCORE_COLUMN(vel_rmse),          ESTBENCH_SCORE_COLUMN(acc_rmse),
         ESTBENCH_SCORE_COLUMN(vel_nrmse),         ESTBENCH_SCORE_COLUMN(acc_nrmse),
         ESTBENCH_SCORE_COLUMN(vel_max_abs),       ESTBENCH_SCORE_COLUMN(acc_max_abs),
@@ -68,7 +69,8 @@ inline const std::array<MetricColumn, 17>& metric_columns() {
         ESTBENCH_SCORE_COLUMN(vel_within_3sigma), ESTBENCH_SCORE_COLUMN(acc_within_3sigma),
         ESTBENCH_TIMING_COLUMN(ns_per_sample),    ESTBENCH_TIMING_COLUMN(ns_p99),
         ESTBENCH_TIMING_COLUMN(ns_max),           ESTBENCH_SCORE_COLUMN(vel_nees),
-        ESTBENCH_SCORE_COLUMN(acc_nees)};
+        ESTBENCH_SCORE_COLUMN(acc_nees),          ESTBENCH_SCORE_COLUMN(vel_rest_rmse),
+        ESTBENCH_SCORE_COLUMN(vel_rest_max_abs)};
     return columns;
 }
 

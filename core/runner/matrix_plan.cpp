@@ -89,12 +89,14 @@ void check_sensors(const Matrix& matrix, const std::vector<Scenario>& scenarios)
     for (const Scenario& scenario : scenarios)
         for (double rate : matrix.rates_hz)
             for (const SensorModel& sensor : matrix.sensors) {
+                if (!sensor.applies_at(rate)) continue;  // no cells: a note, not a check
                 try {
                     validate_sensor_model(sensor, scenario.robot.joint_count(), rate);
                 } catch (const SensorModelError& e) {
-                    throw MatrixError(matrix.file.string() + ": sensors." + sensor.name +
-                                      " with scenario '" + scenario.name + "' at " +
-                                      number_text(rate) + " Hz: " + e.what());
+                    // e.what() is "file:line: sensors.name.key: what"; say which combination.
+                    throw MatrixError(std::string(e.what()) + " (scenario '" + scenario.name + "', " +
+                                      std::to_string(scenario.robot.joint_count()) + " joints, " +
+                                      number_text(rate) + " Hz)");
                 }
             }
 }
@@ -122,6 +124,7 @@ MatrixPlan make_plan(const Matrix& matrix, const PluginCatalog& catalog,
     std::vector<std::string> sensor_texts;
     for (const SensorModel& sensor : matrix.sensors) sensor_texts.push_back(sensor_identity_text(sensor));
     plan.cells = expand_cells(matrix);
+    plan.notes = skipped_combinations(matrix);
     for (std::size_t c = 0; c < plan.cells.size(); ++c) {
         const CellKey& cell = plan.cells[c];
         const Scenario& scenario = plan.scenarios[cell.scenario];

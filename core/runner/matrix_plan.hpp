@@ -33,6 +33,8 @@ struct MatrixPlan {
     std::vector<CellKey> cells;
     // cell-major: runs[c * configurations.size() + e] is configuration e in cell c.
     std::vector<PlannedRun> runs;
+    // Sensor x rate combinations left out because the sensor declares other rates.
+    std::vector<std::string> notes;
 
     const CellKey& cell_of(const PlannedRun& run) const { return cells[run.cell]; }
     const ResolvedConfiguration& configuration_of(const PlannedRun& run) const {

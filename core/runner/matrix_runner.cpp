@@ -393,6 +393,7 @@ MatrixRunSummary run_matrix(const MatrixRunOptions& options) {
     for (const auto& refused : catalog.refused())
         spdlog::warn("plugin file refused: {}: {}", refused.file.string(), refused.reason);
     const MatrixPlan plan = make_plan(matrix, catalog, folders);
+    for (const std::string& note : plan.notes) spdlog::info("{}", note);
 
     MatrixRunSummary summary;
     // Absolute before any plugin runs: a plugin that calls chdir() cannot move the results.

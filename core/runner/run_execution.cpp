@@ -8,6 +8,7 @@
 #include "scoring/cpu_cost.hpp"
 #include "scoring/scores.hpp"
 #include "scoring/warmup_start.hpp"
+#include "sensor/sample_instants.hpp"
 
 #include <cmath>
 #include <utility>
@@ -58,6 +59,13 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
                             failure.kind == RunFailureKind::invalid_output ? RunStatus::invalid_output
                                                                            : RunStatus::error,
                             failure.message);
+    }
+
+    // The estimator saw the stamps; its estimates are scored at the true sampling instants.
+    try {
+        move_estimates_to_sample_instants(estimation.estimates, in.log);
+    } catch (const std::invalid_argument& e) {
+        return failure_rows(run, RunStatus::error, std::string("estimates and stamps differ: ") + e.what());
     }
 
     ScoringOptions scoring;

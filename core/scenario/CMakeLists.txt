@@ -13,7 +13,7 @@ add_library(estbench_scenario STATIC
   truth_rate.cpp)
 target_include_directories(estbench_scenario PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_scenario
-  PUBLIC estbench_trajectory estbench_series estbench_robot estbench_sim estbench_sensor yaml-cpp
+  PUBLIC estbench_trajectory estbench_series estbench_robot estbench_sim estbench_sensor estbench_yaml yaml-cpp
   PRIVATE estbench_hashing)
 target_compile_features(estbench_scenario PUBLIC cxx_std_20)
 target_compile_options(estbench_scenario PRIVATE -Wall -Wextra -Wpedantic)

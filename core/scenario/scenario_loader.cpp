@@ -14,18 +14,9 @@ namespace estbench {
 
 namespace {
 
+// A missing file is named with its resolved path (yaml/strict_node.hpp).
 YAML::Node parse_file(const std::filesystem::path& file) {
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(file, error))
-        throw ScenarioError(file.string() + ": cannot read the scenario file: no such file");
-    try {
-        return YAML::LoadFile(file.string());
-    } catch (const YAML::ParserException& e) {
-        throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                            ": not valid YAML: " + e.msg);
-    } catch (const YAML::Exception& e) {
-        throw ScenarioError(file.string() + ": cannot read the scenario file: " + e.what());
-    }
+    return load_yaml_file(file, "scenario", raise_scenario_error);
 }
 
 std::filesystem::path resolve_robot_file(const ScenarioNode& node, const std::filesystem::path& folder) {
@@ -111,11 +102,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
     scenario.duration_s = scenario.reference->duration_s();
 
     if (const ScenarioNode sensor = root.child("sensor"); sensor.present()) {
-        try {
-            scenario.sensor = parse_sensor_model(sensor.yaml(), file.string() + ": sensor");
-        } catch (const SensorModelError& e) {
-            throw ScenarioError(e.what());
-        }
+        scenario.sensor = parse_sensor_model(sensor);  // errors are ScenarioErrors, with their line
         if (scenario.sensor->name.empty()) scenario.sensor->name = scenario.name + "_sensor";
     }
 

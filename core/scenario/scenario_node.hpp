@@ -1,67 +1,36 @@
-// Strict reading of a scenario file's YAML: a node together with its file and key path, so
-// that every error names the file, the line (YAML::Node::Mark) and the key, and says what was
-// expected. Unknown keys are errors, never ignored.
+// Strict reading of a scenario file's YAML: the strict YAML node (yaml/strict_node.hpp) whose
+// errors are ScenarioErrors ("file:line: key: what was expected"). Unknown keys are errors.
 #pragma once
 
 #include "scenario/scenario.hpp"
+#include "yaml/strict_node.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
 #include <filesystem>
-#include <initializer_list>
 #include <string>
-#include <vector>
 
 namespace estbench {
 
-class ScenarioNode {
+// Throws ScenarioError(message): the raise function of every scenario node.
+[[noreturn]] void raise_scenario_error(const std::string& message);
+
+class ScenarioNode : public StrictNode {
 public:
     ScenarioNode(std::filesystem::path file, YAML::Node node, std::string key, int line)
-        : file_(std::move(file)), node_(std::move(node)), key_(std::move(key)), line_(line) {}
+        : StrictNode(std::move(file), std::move(node), std::move(key), line, raise_scenario_error) {}
+    ScenarioNode(StrictNode node) : StrictNode(std::move(node)) {}  // NOLINT: same node, same place
 
     // The document's root; `line` 1.
-    static ScenarioNode root(std::filesystem::path file, YAML::Node node);
+    static ScenarioNode root(std::filesystem::path file, YAML::Node node) {
+        return StrictNode::root(std::move(file), std::move(node), raise_scenario_error);
+    }
 
-    const YAML::Node& yaml() const { return node_; }
-    const std::string& key() const { return key_; }
-    const std::filesystem::path& file() const { return file_; }
-    int line() const { return line_; }  // 1-based; an absent key has its parent's line
-    bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-
-    // "file:line: key"
-    std::string where() const;
-    [[noreturn]] void fail(const std::string& what) const;
-
-    // A mapping's child (check present()), and a list's element.
-    ScenarioNode child(const std::string& name) const;
-    ScenarioNode required(const std::string& name) const;  // fails when missing
-    ScenarioNode element(std::size_t index) const;
-    std::size_t size() const { return node_.size(); }
-
-    // Fails unless a mapping whose keys are all in `allowed`.
-    void require_mapping(std::initializer_list<const char*> allowed) const;
-    // Fails unless a list with `count` elements (0: any non-empty length).
-    void require_list(std::size_t count = 0) const;
-    // Fails when more than one of `keys` is present; returns how many are.
-    int count_present(std::initializer_list<const char*> keys) const;
-
-    std::string as_text() const;
-    std::string as_identifier() const;  // [A-Za-z0-9_.-]+
-    bool as_bool() const;
-    double as_number() const;           // finite
-    double as_positive_number() const;  // > 0
-    double as_non_negative_number() const;  // >= 0
-    // A list of exactly `count` finite numbers (count 0: any non-empty length).
-    std::vector<double> as_numbers(std::size_t count) const;
-    // One of `choices`.
-    std::string as_choice(std::initializer_list<const char*> choices) const;
-
-private:
-    std::filesystem::path file_;
-    YAML::Node node_;
-    std::string key_;
-    int line_;
+    // The same navigation as StrictNode, keeping the scenario type.
+    ScenarioNode child(const std::string& name) const { return StrictNode::child(name); }
+    ScenarioNode required(const std::string& name) const { return StrictNode::required(name); }
+    ScenarioNode element(std::size_t index) const { return StrictNode::element(index); }
 };
 
 }  // namespace estbench

@@ -5,6 +5,7 @@ add_library(estbench_scoring STATIC
   scoring_truth.cpp
   shifted_error.cpp
   delay_search.cpp
+  rest_periods.cpp
   cpu_cost.cpp)
 target_include_directories(estbench_scoring PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_scoring PUBLIC estbench_series estbench_truth_interpolation)

@@ -161,6 +161,8 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
 
     // Unshifted errors: the truth at each estimate's own time.
     std::vector<ErrorSums> velocity(joints), acceleration(joints);
+    std::vector<StillPeriodScore> still;
+    for (std::size_t j = 0; j < joints; ++j) still.emplace_back(rest_intervals(truth, j, options.rest));
     std::vector<double> q(joints), qd(joints), qdd(joints);
     for (std::size_t k = 0; k < count; ++k) {
         const std::size_t row = first + k;
@@ -179,6 +181,7 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
         for (std::size_t j = 0; j < joints; ++j) {
             const double v_error = estimates.velocity_rad_s.at(row, j) - truth_velocity[j];
             velocity[j].add(v_error, truth_velocity[j]);
+            still[j].add(scored_times[k], estimates.velocity_rad_s.at(row, j), truth_velocity[j]);
             if (with_variance)
                 velocity[j].add_variance(v_error, estimates.velocity_variance.at(row, j));
             if (with_acceleration) {
@@ -235,6 +238,8 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
         score.vel_nees = v.nees;
         score.vel_delay_s = delays[j].delay_s;
         score.vel_jitter = delays[j].jitter;
+        score.vel_rest_rmse = still[j].velocity_rmse();
+        score.vel_rest_max_abs = still[j].largest_false_motion();
         const QuantityScore a = with_acceleration
                                     ? finish(acceleration[j], count, with_acceleration_variance)
                                     : QuantityScore{};

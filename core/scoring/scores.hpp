@@ -1,9 +1,11 @@
 // Scoring an estimator's output against the simulator's truth. See docs/metrics.md.
 #pragma once
 
+#include "scoring/rest_periods.hpp"
 #include "series/kinematic_series.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +17,7 @@ struct ScoringOptions {
     double warmup_s = 0.0;           // and estimates before this time are skipped too
     double delay_search_min_s = -0.05;  // delay search range for tau*
     double delay_search_max_s = 0.5;
+    RestSettings rest;               // what counts as the truth at rest (still-period metric)
 };
 
 // Metrics of one joint. NaN where a metric does not apply (e.g. 3-sigma without variances).
@@ -26,6 +29,10 @@ struct JointScore {
     double vel_jitter = 0, acc_jitter = 0;    // RMSE after shifting by tau*
     double vel_within_3sigma = 0, acc_within_3sigma = 0;  // share of |error| <= 3 sigma
     double vel_nees = 0, acc_nees = 0;        // mean normalized error squared
+    // Still periods (rest_periods.hpp): velocity RMSE over the scored estimates while the
+    // joint's truth is at rest, and the largest |velocity estimate| there. NaN without rest.
+    double vel_rest_rmse = std::numeric_limits<double>::quiet_NaN();
+    double vel_rest_max_abs = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Thrown for estimates that cannot be scored against this truth (joint counts differ, times

@@ -6,10 +6,14 @@
 //   2. add the noise (the analog error of the angle measurement);
 //   3. quantize to the encoder grid: an encoder reports whole counts, so every reported value
 //      lies on the grid, and the noise before it acts as the dither a real sensor has;
-//   4. drop: a lost sample is absent from the log; the next kept sample counts it.
+//      (to the nearest count, or truncated down as an incremental encoder counts);
+//   4. drop: a lost sample is absent from the log; the next kept sample counts it;
+//   5. stamp (stamp_model.hpp): the estimator is given the stamps, and the log keeps the true
+//      instants for the scoring.
 // Random numbers come from independent streams (sensor/portable_random.hpp), one per purpose:
 // stream 1 draws one jitter value per nominal instant, stream 2 the drop decisions, stream
-// 16 + j one noise value per nominal instant for joint j. Noise and jitter are drawn for dropped
+// 16 + j one noise value per nominal instant for joint j, streams 3-5 the stamp model's draws
+// (one set per nominal instant). Noise and jitter are drawn for dropped
 // instants too, so turning one effect on or off leaves the others' numbers unchanged.
 #include "sensor/portable_random.hpp"
 #include "sensor/sensor_model.hpp"
@@ -122,8 +126,12 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
     // Report times are matched within 1e-3 report steps (1e-7 s for a 10 kHz truth): a truth
     // read back from a text file keeps its times to about that.
     const double match_tolerance_s = 1e-3 * report_step_s;
-    const double jitter_s = sensor.timestamp_jitter_s;
+    const double jitter_s = sensor.jitter_s_at(rate_hz);
     const bool interpolate = sensor.interpolate_truth || jitter_s > 0.0;
+    const bool truncate = sensor.quantization_rounding == QuantizationRounding::truncate;
+    const bool stamped = sensor.stamp.active();
+    StampDrawer stamp_drawer(sensor.stamp, seed);
+    std::vector<StampDraws> stamp_draws;
 
     // Nominal instants whose every possible jittered instant lies within the truth (the
     // interpolator accepts times within 1e-6 report steps of its ends).
@@ -192,10 +200,12 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
 
         for (std::size_t j = 0; j < joints; ++j) {
             double value = q[j] + noise[j].next();
-            if (steps[j] > 0.0) value = steps[j] * std::round(value / steps[j]);
+            if (steps[j] > 0.0)
+                value = steps[j] * (truncate ? std::floor(value / steps[j]) : std::round(value / steps[j]));
             q[j] = value;
         }
 
+        const StampDraws draws = stamped ? stamp_drawer.next() : StampDraws{};
         if (drops.next_is_dropped()) {
             ++missed;
             continue;
@@ -206,11 +216,16 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
         log.time_s.push_back(instant_s);
         log.position_rad.append(q.data());
         log.missed_samples.push_back(missed);
+        if (stamped) stamp_draws.push_back(draws);
         missed = 0;
     }
     if (log.time_s.empty())
         throw SensorModelError("sensor '" + sensor.name + "' dropped every sample at " +
                                number_text(rate_hz) + " Hz");
+    if (stamped) {
+        log.sample_time_s = log.time_s;
+        log.time_s = stamp_times(sensor.stamp, log.sample_time_s, stamp_draws);
+    }
     return log;
 }
 

@@ -1,212 +1,195 @@
-// Reads a sensor model from YAML. Every key is documented in docs/sensors.md; unknown keys,
-// duplicate keys and values of the wrong kind are errors that name the file, line and key.
+// Reads a sensor model from YAML with the strict YAML node (yaml/strict_node.hpp). Every key
+// is documented in docs/sensors.md; unknown keys, duplicate keys and values of the wrong kind
+// are errors "file:line: key: what was expected".
 #include "sensor/sensor_model.hpp"
+#include "yaml/strict_node.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <numbers>
-#include <set>
 
 namespace estbench {
 
 namespace {
 
-// A node and its place: the caller's `where` plus the key path, and the node's line.
-class Place {
-public:
-    Place(std::string where, std::string key, YAML::Node node)
-        : where_(std::move(where)), key_(std::move(key)), node_(std::move(node)) {}
+[[noreturn]] void raise_sensor_error(const std::string& message) { throw SensorModelError(message); }
 
-    const YAML::Node& node() const { return node_; }
-    const std::string& key() const { return key_; }
+double non_negative(const StrictNode& place, const std::string& unit) {
+    const std::optional<double> value = place.number_if_any();
+    if (!value || *value < 0.0) place.fail("expected a number >= 0 (" + unit + "), got " + place.describe());
+    return *value;
+}
 
-    [[noreturn]] void fail(const std::string& what) const {
-        std::string text = where_;
-        // "file: sensors.s" + ".noise", or "file" + ": noise".
-        if (!key_.empty())
-            text += (text.empty() ? "" : text.find(": ") == std::string::npos ? ": " : ".") + key_;
-        const YAML::Mark mark = node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
-        if (mark.line >= 0)
-            text += " (line " + std::to_string(mark.line + 1) + ", column " +
-                    std::to_string(mark.column + 1) + ")";
-        throw SensorModelError(text + ": " + what);
-    }
-
-    Place child(const std::string& name) const {
-        return {where_, key_.empty() ? name : key_ + "." + name, node_[name]};
-    }
-    Place element(std::size_t index) const {
-        return {where_, key_ + "[" + std::to_string(index) + "]", node_[index]};
-    }
-
-    std::string text_of_value() const {
-        if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
-        if (node_.IsSequence()) return "a list";
-        if (node_.IsMap()) return "a mapping";
-        return "nothing";
-    }
-
-    // The node must be a mapping whose keys are all in `allowed`, each once.
-    void require_keys(std::initializer_list<const char*> allowed) const {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        if (!node_.IsMap())
-            fail("expected a mapping with keys " + list + ", got " + text_of_value());
-        std::set<std::string> seen;
-        for (const auto& entry : node_) {
-            const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-            const Place key_place(where_, key_.empty() ? name : key_ + "." + name, entry.first);
-            bool known = false;
-            for (const char* a : allowed) known = known || name == a;
-            if (!known)
-                key_place.fail("unknown key '" + name + "' (expected one of: " + list + ")");
-            if (!seen.insert(name).second) key_place.fail("key '" + name + "' given twice");
-        }
-    }
-
-    bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-
-    double number(const std::string& expected) const {
-        double value = 0.0;
-        if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value) ||
-            !std::isfinite(value))
-            fail("expected " + expected + ", got " + text_of_value());
-        return value;
-    }
-
-    bool boolean() const {
-        bool value = false;
-        if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value))
-            fail("expected true or false, got " + text_of_value());
-        return value;
-    }
-
-    std::string text() const {
-        if (!node_.IsScalar()) fail("expected a text, got " + text_of_value());
-        return node_.Scalar();
-    }
-
-    bool is_word(const char* word) const { return node_.IsScalar() && node_.Scalar() == word; }
-
-    // A number or a non-empty list of numbers, each checked by `check` (which may fail()).
-    template <class Check>
-    std::vector<double> numbers(const std::string& expected, Check check) const {
-        std::vector<double> values;
-        if (node_.IsSequence()) {
-            if (node_.size() == 0) fail("expected " + expected + " or a list of them, got []");
-            for (std::size_t i = 0; i < node_.size(); ++i) {
-                const Place item = element(i);
-                values.push_back(check(item, item.number(expected)));
-            }
-        } else {
-            values.push_back(check(*this, number(expected + " or a list of them")));
-        }
-        return values;
-    }
-
-private:
-    std::string where_;
-    std::string key_;
-    YAML::Node node_;
-};
-
-double non_negative(const Place& place, const std::string& unit) {
-    const std::string expected = "a number >= 0 (" + unit + ")";
-    const double value = place.number(expected);
-    if (value < 0.0) place.fail("expected " + expected + ", got " + place.text_of_value());
+double probability(const StrictNode& place) {
+    const double value = place.as_number();
+    if (!(value >= 0.0 && value < 1.0)) place.fail("expected a probability in [0, 1), got " + place.describe());
     return value;
 }
 
-void read_noise(const Place& noise, SensorModel& sensor) {
+double mean_at_least_one(const StrictNode& place, const std::string& unit) {
+    const double value = place.as_number();
+    if (!(value >= 1.0)) place.fail("expected a mean >= 1 (" + unit + "), got " + place.describe());
+    return value;
+}
+
+void read_noise(const StrictNode& noise, SensorModel& sensor) {
     if (noise.is_word("none")) return;
-    noise.require_keys({"kind", "bound_rad", "sigma_rad"});
-    const Place kind = noise.child("kind");
+    noise.require_mapping({"kind", "bound_rad", "sigma_rad"});
+    const StrictNode kind = noise.child("kind");
     if (!kind.present()) noise.fail("missing key 'kind' (uniform, gaussian or none)");
-    const std::string kind_text = kind.text();
-    const Place bound = noise.child("bound_rad");
-    const Place sigma = noise.child("sigma_rad");
+    const std::string kind_text = kind.as_choice({"uniform", "gaussian", "none"});
+    const StrictNode bound = noise.child("bound_rad");
+    const StrictNode sigma = noise.child("sigma_rad");
     if (kind_text == "uniform") {
-        if (sigma.present())
-            sigma.fail("sigma_rad is for gaussian noise; uniform noise takes bound_rad");
+        if (sigma.present()) sigma.fail("sigma_rad is for gaussian noise; uniform noise takes bound_rad");
         if (!bound.present()) noise.fail("missing key 'bound_rad' (uniform noise on [-d, d], rad)");
         sensor.noise = NoiseKind::uniform;
         sensor.noise_bound_rad = non_negative(bound, "rad");
     } else if (kind_text == "gaussian") {
-        if (bound.present())
-            bound.fail("bound_rad is for uniform noise; gaussian noise takes sigma_rad");
+        if (bound.present()) bound.fail("bound_rad is for uniform noise; gaussian noise takes sigma_rad");
         if (!sigma.present()) noise.fail("missing key 'sigma_rad' (standard deviation, rad)");
         sensor.noise = NoiseKind::gaussian;
         sensor.noise_sigma_rad = non_negative(sigma, "rad");
-    } else if (kind_text == "none") {
+    } else {
         if (bound.present()) bound.fail("noise of kind none takes no bound_rad");
         if (sigma.present()) sigma.fail("noise of kind none takes no sigma_rad");
-    } else {
-        kind.fail("expected uniform, gaussian or none, got " + kind.text_of_value());
     }
 }
 
-void read_quantization(const Place& quantization, SensorModel& sensor) {
+// A number or a non-empty list of numbers, each > 0 (and whole, for counts).
+std::vector<double> positive_values(const StrictNode& place, bool whole, const std::string& expected) {
+    const auto check = [&](const StrictNode& item) {
+        const double v = item.as_number();
+        if (!(v > 0.0) || (whole && v != std::floor(v))) item.fail("expected " + expected + ", got " + item.describe());
+        return v;
+    };
+    std::vector<double> values;
+    if (place.yaml().IsSequence()) {
+        if (place.size() == 0) place.fail("expected " + expected + " or a list of them, got []");
+        for (std::size_t i = 0; i < place.size(); ++i) values.push_back(check(place.element(i)));
+    } else {
+        values.push_back(check(place));
+    }
+    return values;
+}
+
+void read_quantization(const StrictNode& quantization, SensorModel& sensor) {
+    sensor.places.quantization = quantization.where();
     if (quantization.is_word("none")) return;
-    quantization.require_keys({"counts_per_turn", "step_rad"});
-    const Place counts = quantization.child("counts_per_turn");
-    const Place step = quantization.child("step_rad");
+    quantization.require_mapping({"counts_per_turn", "step_rad", "rounding"});
+    const StrictNode counts = quantization.child("counts_per_turn");
+    const StrictNode step = quantization.child("step_rad");
     if (counts.present() == step.present())
-        quantization.fail(
-            "expected exactly one of counts_per_turn (encoder counts per joint "
-            "turn) and step_rad (grid step, rad)");
+        quantization.fail("expected exactly one of counts_per_turn (encoder counts per joint "
+                          "turn) and step_rad (grid step, rad)");
     if (counts.present()) {
-        for (double n : counts.numbers("a whole number of counts > 0", [](const Place&p, double v) {
-                 if (!(v > 0.0 && v == std::floor(v)))
-                     p.fail("expected a whole number of counts > 0, got " + p.text_of_value());
-                 return v;
-             }))
+        for (double n : positive_values(counts, true, "a whole number of counts > 0"))
             sensor.quantization_step_rad.push_back(2.0 * std::numbers::pi / n);
     } else {
-        sensor.quantization_step_rad =
-            step.numbers("a step > 0 (rad)", [](const Place& p, double v) {
-                if (!(v > 0.0)) p.fail("expected a step > 0 (rad), got " + p.text_of_value());
-                return v;
-            });
+        sensor.quantization_step_rad = positive_values(step, false, "a step > 0 (rad)");
+    }
+    if (const StrictNode rounding = quantization.child("rounding"); rounding.present())
+        sensor.quantization_rounding = rounding.as_choice({"nearest", "truncate"}) == "truncate"
+                                           ? QuantizationRounding::truncate
+                                           : QuantizationRounding::nearest;
+}
+
+void read_drops(const StrictNode& drops, SensorModel& sensor) {
+    drops.require_mapping({"probability", "burst_mean_samples"});
+    const StrictNode p = drops.child("probability");
+    if (!p.present()) drops.fail("missing key 'probability' (chance that a burst of drops starts, [0, 1))");
+    sensor.drop_probability = probability(p);
+    if (const StrictNode burst = drops.child("burst_mean_samples"); burst.present())
+        sensor.drop_burst_mean_samples = mean_at_least_one(burst, "samples");
+}
+
+void read_stamp(const StrictNode& stamp, SensorModel& sensor) {
+    stamp.require_mapping({"at", "error_s", "delay_s", "delay_spread_s", "bunching"});
+    StampModel& model = sensor.stamp;
+    if (const StrictNode at = stamp.child("at"); at.present())
+        model.at = at.as_choice({"sample", "receipt"}) == "receipt" ? StampSource::receipt : StampSource::sample;
+    if (const StrictNode e = stamp.child("error_s"); e.present()) model.error_bound_s = non_negative(e, "s");
+    const auto receipt_only = [&](const StrictNode& place) {
+        if (model.at != StampSource::receipt)
+            place.fail("changes only stamps taken at receipt: add at: receipt (stamps taken at the "
+                       "sampling instant carry no transport delay)");
+    };
+    if (const StrictNode d = stamp.child("delay_s"); d.present()) {
+        receipt_only(d);
+        model.delay_s = non_negative(d, "s");
+    }
+    if (const StrictNode d = stamp.child("delay_spread_s"); d.present()) {
+        receipt_only(d);
+        model.delay_spread_s = non_negative(d, "s");
+    }
+    if (const StrictNode b = stamp.child("bunching"); b.present()) {
+        receipt_only(b);
+        b.require_mapping({"probability", "mean_messages"});
+        model.bunch_probability = probability(b.required("probability"));
+        if (const StrictNode m = b.child("mean_messages"); m.present())
+            model.bunch_mean_messages = mean_at_least_one(m, "messages");
     }
 }
 
-void read_drops(const Place& drops, SensorModel& sensor) {
-    drops.require_keys({"probability", "burst_mean_samples"});
-    const Place probability = drops.child("probability");
-    if (!probability.present())
-        drops.fail("missing key 'probability' (chance that a burst of drops starts, [0, 1))");
-    sensor.drop_probability = probability.number("a probability in [0, 1)");
-    if (!(sensor.drop_probability >= 0.0 && sensor.drop_probability < 1.0))
-        probability.fail("expected a probability in [0, 1), got " + probability.text_of_value());
-    const Place burst = drops.child("burst_mean_samples");
-    if (burst.present()) {
-        sensor.drop_burst_mean_samples = burst.number("a mean burst length >= 1 (samples)");
-        if (!(sensor.drop_burst_mean_samples >= 1.0))
-            burst.fail("expected a mean burst length >= 1 (samples), got " + burst.text_of_value());
+void read_rates(const StrictNode& rates, SensorModel& sensor) {
+    sensor.places.rates = rates.where();
+    rates.require_list();
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+        const StrictNode item = rates.element(i);
+        const double rate = item.as_positive_number();
+        if (std::find(sensor.rates_hz.begin(), sensor.rates_hz.end(), rate) != sensor.rates_hz.end())
+            item.fail("rate listed twice");
+        sensor.rates_hz.push_back(rate);
     }
+}
+
+int line_of(const YAML::Node& node) {
+    if (!node.IsDefined()) return 0;
+    const YAML::Mark mark = node.Mark();
+    return mark.line < 0 ? 0 : mark.line + 1;
 }
 
 }  // namespace
 
-SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where) {
-    const Place top(where, "", node);
-    top.require_keys(
-        {"name", "noise", "quantization", "drops", "timestamp_jitter_s", "interpolate_truth"});
+SensorModel parse_sensor_model(const StrictNode& top) {
+    top.require_mapping({"name", "noise", "quantization", "drops", "timestamp_jitter_s",
+                         "jitter_fraction_of_period", "interpolate_truth", "stamp", "rates_hz"});
     SensorModel sensor;
-    if (const Place name = top.child("name"); name.present()) {
-        sensor.name = name.text();
+    sensor.places.sensor = top.where();
+    sensor.places.jitter = top.where();
+    if (const StrictNode name = top.child("name"); name.present()) {
+        sensor.name = name.as_text();
         if (sensor.name.empty()) name.fail("expected a non-empty name");
     }
-    if (const Place noise = top.child("noise"); noise.present()) read_noise(noise, sensor);
-    if (const Place q = top.child("quantization"); q.present()) read_quantization(q, sensor);
-    if (const Place drops = top.child("drops"); drops.present()) read_drops(drops, sensor);
-    if (const Place jitter = top.child("timestamp_jitter_s"); jitter.present())
+    if (const StrictNode noise = top.child("noise"); noise.present()) read_noise(noise, sensor);
+    if (const StrictNode q = top.child("quantization"); q.present()) read_quantization(q, sensor);
+    if (const StrictNode drops = top.child("drops"); drops.present()) read_drops(drops, sensor);
+    top.count_present({"timestamp_jitter_s", "jitter_fraction_of_period"});
+    if (const StrictNode jitter = top.child("timestamp_jitter_s"); jitter.present()) {
         sensor.timestamp_jitter_s = non_negative(jitter, "s");
-    if (const Place interpolate = top.child("interpolate_truth"); interpolate.present())
-        sensor.interpolate_truth = interpolate.boolean();
+        sensor.places.jitter = jitter.where();
+    }
+    if (const StrictNode fraction = top.child("jitter_fraction_of_period"); fraction.present()) {
+        sensor.jitter_fraction_of_period = fraction.as_number();
+        if (!(sensor.jitter_fraction_of_period >= 0.0 && sensor.jitter_fraction_of_period < 0.5))
+            fraction.fail("expected a fraction of the sample period in [0, 0.5), got " + fraction.describe());
+        sensor.places.jitter = fraction.where();
+    }
+    if (const StrictNode interpolate = top.child("interpolate_truth"); interpolate.present())
+        sensor.interpolate_truth = interpolate.as_bool();
+    if (const StrictNode stamp = top.child("stamp"); stamp.present()) read_stamp(stamp, sensor);
+    if (const StrictNode rates = top.child("rates_hz"); rates.present()) read_rates(rates, sensor);
     return sensor;
+}
+
+SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where) {
+    // `where` is "file" or "file: key.path" (the sensor's place in a bigger file).
+    const std::size_t split = where.find(": ");
+    const std::string file = split == std::string::npos ? where : where.substr(0, split);
+    const std::string key = split == std::string::npos ? "" : where.substr(split + 2);
+    return parse_sensor_model(StrictNode(file, node, key, line_of(node), raise_sensor_error));
 }
 
 }  // namespace estbench

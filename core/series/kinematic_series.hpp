@@ -43,6 +43,9 @@ struct PositionLog {
     std::vector<double> time_s;            // strictly increasing
     JointMatrix position_rad;
     std::vector<std::uint32_t> missed_samples;
+    // The true sampling instants, when a sensor's stamp model makes time_s (the stamps the
+    // estimator is given) differ from them; empty otherwise. The scoring uses these.
+    std::vector<double> sample_time_s;
 
     std::size_t joint_count() const { return position_rad.joint_count; }
     std::size_t sample_count() const { return time_s.size(); }

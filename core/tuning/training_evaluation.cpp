@@ -21,8 +21,10 @@ TrainingLog make_training_log(const KinematicSeries& truth, const SensorModel& s
     out.truth_velocity_rad_s.resize(n * joints);
     out.truth_acceleration_rad_s2.resize(n * joints);
     std::vector<double> q(joints);
+    // The truth at the true sampling instants: a sensor's stamps may differ from them.
+    const std::vector<double>& instants = out.log.sample_time_s.empty() ? out.log.time_s : out.log.sample_time_s;
     for (std::size_t k = 0; k < n; ++k)
-        dense.sample(out.log.time_s[k], q.data(), out.truth_velocity_rad_s.data() + k * joints,
+        dense.sample(instants[k], q.data(), out.truth_velocity_rad_s.data() + k * joints,
                      out.truth_acceleration_rad_s2.data() + k * joints);
     return out;
 }

@@ -282,6 +282,7 @@ TuneSummary run_tuning(const TuneOptions& options) {
     for (std::size_t r : rate_order)
         for (std::size_t s = 0; s < matrix.sensors.size(); ++s)
             for (std::size_t p = 0; p < spec.plugins.size(); ++p) {
+                if (!matrix.sensors[s].applies_at(matrix.rates_hz[r])) continue;  // the sensor declares other rates
                 JobState state;
                 state.outcome.job = {r, s, p};
                 if (!libraries[p]) {

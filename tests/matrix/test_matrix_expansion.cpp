@@ -61,5 +61,54 @@ TEST(MatrixExpansion, KeepFiltersMatchEveryGivenField) {
     EXPECT_FALSE(keeps_estimates(keep, "toy", 50, "paper", 1));
 }
 
+// A sensor that declares its rates has no cells at the others, and each skip is a note.
+TEST(MatrixExpansion, ASensorsDeclaredRatesSkipTheOtherCombinationsWithANote) {
+    const Matrix m = load_matrix(test::write_matrix_file(
+        "rates.yaml",
+        "name: r\nscenarios: [a.yaml]\nrates_hz: [50, 100, 500, 1000]\n"
+        "sensors:\n  all: {noise: none}\n  ros:\n    stamp: {error_s: 0.001}\n    rates_hz: [50, 100, 1000]\n"
+        "seeds: [1]\nestimators: [{plugin: k}]\n"));
+    const auto cells = expand_cells(m);
+    ASSERT_EQ(cells.size(), 4u + 3u);
+    for (const CellKey& cell : cells)
+        EXPECT_FALSE(cell.sensor == 1 && m.rates_hz[cell.rate] == 500.0) << "ros at 500 Hz";
+    const std::vector<std::string> notes = skipped_combinations(m);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("sensor 'ros' skipped at 500 Hz: it declares rates_hz [50, 100, 1000]"), std::string::npos)
+        << notes[0];
+    EXPECT_NE(notes[0].find("rates.yaml:8: sensors.ros.rates_hz"), std::string::npos) << notes[0];
+}
+
+TEST(MatrixExpansion, ASensorWithNoneOfTheMatrixRatesIsAnError) {
+    try {
+        const auto file = test::write_matrix_file(
+            "norates.yaml",
+            "name: r\nscenarios: [a.yaml]\nrates_hz: [50]\nsensors:\n  ros:\n    rates_hz: [1000]\n"
+            "seeds: [1]\nestimators: [{plugin: k}]\n");
+        load_matrix(file);
+        FAIL() << "expected an error";
+    } catch (const MatrixError& e) {
+        EXPECT_NE(std::string(e.what()).find("norates.yaml:6: sensors.ros.rates_hz: none of the sensor's rates"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// A sensor's bad setting inside a matrix is placed by file, line and key.
+TEST(MatrixExpansion, SensorErrorsInAMatrixAreMatrixErrorsWithTheirLine) {
+    try {
+        load_matrix(test::write_matrix_file(
+            "badsensor.yaml",
+            "name: r\nscenarios: [a.yaml]\nrates_hz: [50]\nsensors:\n  enc:\n    quantization: {counts_per_turn: 4096, rounding: up}\n"
+            "seeds: [1]\nestimators: [{plugin: k}]\n"));
+        FAIL() << "expected an error";
+    } catch (const MatrixError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("badsensor.yaml:6: sensors.enc.quantization.rounding: expected one of nearest, truncate"),
+                  std::string::npos)
+            << message;
+    }
+}
+
 }  // namespace
 }  // namespace estbench

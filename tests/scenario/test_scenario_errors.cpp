@@ -174,7 +174,9 @@ TEST(ScenarioErrors, InvalidYamlAndMissingFile) {
     EXPECT_EQ(message.rfind(file.string() + ":", 0), 0u) << message;
     EXPECT_NE(message.find("not valid YAML"), std::string::npos) << message;
     const auto missing = test_output_dir("errors") / "does_not_exist.yaml";
-    EXPECT_EQ(load_error(missing), missing.string() + ": cannot read the scenario file: no such file");
+    // Named with its resolved path, since a relative path is read against the working folder.
+    EXPECT_EQ(load_error(missing), missing.string() + ": cannot read the scenario file: no such file (resolved: " +
+                                       std::filesystem::absolute(missing).lexically_normal().string() + ")");
 }
 
 }  // namespace

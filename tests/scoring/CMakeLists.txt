@@ -6,4 +6,5 @@ estbench_add_test(scoring_tests
     test_score_consistency.cpp
     test_cpu_cost.cpp
     test_warmup_start.cpp
+    test_rest_periods.cpp
   LIBRARIES estbench_scoring estbench_sensor)

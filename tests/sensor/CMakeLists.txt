@@ -8,4 +8,6 @@ estbench_add_test(sensor_tests
     test_measure_drops.cpp
     test_measure_determinism.cpp
     test_sensor_yaml.cpp
+    test_stamp_model.cpp
+    test_sensor_timing.cpp
   LIBRARIES estbench_sensor yaml-cpp)

@@ -27,7 +27,8 @@ std::string error_of(const std::string& text) {
 void expect_error(const std::string& text, std::initializer_list<const char*> parts) {
     const std::string message = error_of(text);
     ASSERT_FALSE(message.empty()) << "no error for:\n" << text;
-    EXPECT_EQ(message.rfind("matrix.yaml: sensors.s", 0), 0u) << message;
+    EXPECT_EQ(message.rfind("matrix.yaml:", 0), 0u) << message;
+    EXPECT_NE(message.find(": sensors.s"), std::string::npos) << message;
     for (const char* part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;
 }
 
@@ -89,12 +90,12 @@ TEST(SensorYaml, DefaultsAndShortForms) {
 
 TEST(SensorYaml, UnknownKeysNameTheLineAndTheKey) {
     expect_error("name: a\nnosie: {kind: uniform, bound_rad: 0.1}\n",
-                 {"line 2", "unknown key 'nosie'", "expected one of: name, noise"});
+                 {"matrix.yaml:2: sensors.s.nosie: unknown key", "expected one of: name, noise"});
     expect_error("noise:\n  kind: uniform\n  bound: 0.1\n",
-                 {"noise.bound", "line 3", "unknown key 'bound'", "bound_rad"});
-    expect_error("drops: {probability: 0.1, burst_mean: 2}\n", {"drops.burst_mean", "line 1"});
+                 {"matrix.yaml:3: sensors.s.noise.bound: unknown key", "bound_rad"});
+    expect_error("drops: {probability: 0.1, burst_mean: 2}\n", {"matrix.yaml:1: sensors.s.drops.burst_mean"});
     expect_error("quantization: {counts: 4096}\n", {"quantization.counts", "counts_per_turn"});
-    expect_error("name: a\nname: b\n", {"line 2", "given twice"});
+    expect_error("name: a\nname: b\n", {"matrix.yaml:2: sensors.s.name: given twice"});
 }
 
 TEST(SensorYaml, AFileOfItsOwnIsNamedWithTheKeyAfterIt) {
@@ -102,7 +103,7 @@ TEST(SensorYaml, AFileOfItsOwnIsNamedWithTheKeyAfterIt) {
         parse_sensor_model(YAML::Load("name: a\nnosie: 1\n"), "sensors/mine.yaml");
         FAIL() << "expected an error";
     } catch (const SensorModelError& e) {
-        EXPECT_EQ(std::string(e.what()).rfind("sensors/mine.yaml: nosie (line 2, column 1): ", 0),
+        EXPECT_EQ(std::string(e.what()).rfind("sensors/mine.yaml:2: nosie: ", 0),
                   0u)
             << e.what();
     }
@@ -113,7 +114,7 @@ TEST(SensorYaml, WrongValuesSayWhatWasExpected) {
                  {"noise.bound_rad", "expected a number >= 0 (rad)", "'abc'"});
     expect_error("noise: {kind: uniform, bound_rad: -0.1}", {"noise.bound_rad", "'-0.1'"});
     expect_error("noise: {kind: laplace, bound_rad: 0.1}",
-                 {"noise.kind", "expected uniform, gaussian or none", "'laplace'"});
+                 {"noise.kind", "expected one of uniform, gaussian, none", "'laplace'"});
     expect_error("noise: {bound_rad: 0.1}", {"noise", "missing key 'kind'"});
     expect_error("noise: {kind: uniform}", {"missing key 'bound_rad'"});
     expect_error("noise: {kind: gaussian, bound_rad: 0.1}", {"noise.bound_rad", "sigma_rad"});
@@ -148,7 +149,7 @@ TEST(SensorYaml, ValuesTheFileCannotCheckAreCheckedAgainstTheRun) {
         validate_sensor_model(sensor, 2, 125.0);
         FAIL();
     } catch (const SensorModelError& e) {
-        EXPECT_NE(std::string(e.what()).find("sensor 'j'"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("matrix.yaml:1: sensors.s.timestamp_jitter_s: ", 0), 0u) << e.what();
     }
 }
 
