@@ -42,7 +42,8 @@ target_link_libraries(fuzz_hashing PUBLIC OpenSSL::Crypto)
 add_library(fuzz_input STATIC ${input_sources})
 target_include_directories(fuzz_input SYSTEM PRIVATE ${fccp_include_dir})
 target_link_libraries(fuzz_input PUBLIC Threads::Threads)
-add_library(fuzz_sensor STATIC ${sensor_sources} ${core}/series/truth_interpolation.cpp)
+add_library(fuzz_sensor STATIC ${sensor_sources} ${core}/series/truth_interpolation.cpp
+  ${core}/yaml/strict_node.cpp)  # the strict YAML module the sensor, matrix and scenario readers share
 target_link_libraries(fuzz_sensor PUBLIC yaml-cpp)
 add_library(fuzz_robot STATIC ${robot_sources})
 target_link_libraries(fuzz_robot PUBLIC urdfdom::urdfdom_model yaml-cpp Eigen3::Eigen ${tinyxml_library})

@@ -9,6 +9,7 @@
 #include "results/statistics.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct LeaderboardEntry {
     double ns_per_sample_median = 0.0;  // host-dependent: median over ok runs and joints
     double ns_p99_median = 0.0;         // host-dependent
     double ns_max_max = 0.0;            // host-dependent: the largest single update seen
-    double vel_rest_max_abs_max = 0.0;  // the largest false motion of any seed x joint (NaN: no rest)
+    // The largest false motion of any seed x joint (rad/s; NaN: no rest in any run).
+    double vel_rest_max_abs_max = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Groups in the order they first appear in `plan`; within a group: causal first, then by rank;

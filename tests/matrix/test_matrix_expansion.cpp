@@ -1,6 +1,7 @@
 // Expansion of a matrix: parameter sweeps as a cartesian product, cells in a fixed order,
 // keep filters.
 #include "matrix/expansion.hpp"
+#include "matrix/yaml_fields.hpp"
 #include "matrix_test_files.hpp"
 
 #include <gtest/gtest.h>

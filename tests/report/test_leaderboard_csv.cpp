@@ -19,7 +19,8 @@ TEST(LeaderboardCsv, HeaderStartsWithTheSchemaColumns) {
     EXPECT_EQ(header.substr(required.size()),
               ",vel_nrmse_ci95,acc_nrmse_ci95,vel_delay_s_ci95,acc_delay_s_ci95,vel_jitter_ci95,"
               "acc_jitter_ci95,vel_max_abs_mean,acc_max_abs_mean,vel_nees_mean,acc_nees_mean,"
-              "ns_p99_median,ns_max_max,samples");
+              "ns_p99_median,ns_max_max,samples,vel_rest_rmse_mean,vel_rest_rmse_ci95,"
+              "vel_rest_max_abs_mean,vel_rest_max_abs_max,rest_samples");
 }
 
 TEST(LeaderboardCsv, Rows) {
@@ -44,12 +45,13 @@ TEST(LeaderboardCsv, Rows) {
     scored.metrics[0] = {0.25, 0.125, 60};
     scored.ns_per_sample_median = 7;
     const std::string text = leaderboard_csv_text({scored, entry});
-    // 35 columns: 9 identifying, 12 statistics, ns median, 10 statistics, 2 timing, samples.
+    // 40 columns: 9 identifying, 12 statistics, ns median, 10 statistics, 2 timing, samples,
+    // then the still-period columns (3 statistics, the largest false motion, rest samples).
     const std::size_t first = text.find('\n') + 1;
     const std::size_t second = text.find('\n', first) + 1;
     EXPECT_EQ(text.substr(first, second - first),
-              "toy,50,paper,true,1,smoother,w=3;order=2,10,0,0.25,0.125,,,,,,,,,,,7,,,,,,,,,,,,,60\n");
-    EXPECT_EQ(text.substr(second), "toy,50,paper,false,,smoother,w=3;order=2,10,10,,,,,,,,,,,,,,,,,,,,,,,,,,0\n");
+              "toy,50,paper,true,1,smoother,w=3;order=2,10,0,0.25,0.125,,,,,,,,,,,7,,,,,,,,,,,,,60,,,,,0\n");
+    EXPECT_EQ(text.substr(second), "toy,50,paper,false,,smoother,w=3;order=2,10,10,,,,,,,,,,,,,,,,,,,,,,,,,,0,,,,,0\n");
 }
 
 }  // namespace

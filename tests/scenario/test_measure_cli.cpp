@@ -91,9 +91,20 @@ TEST(MeasureCommand, SensorFileAndItsErrors) {
     const auto bad = test::write_file(dir / "bad_sensor.yaml", "name: bad\nnoize: {kind: uniform}\n");
     const auto result = run_cli(measure_args(dir / "b.csv", "--sensor " + bad.string()), dir);
     EXPECT_NE(result.exit_code, 0);
-    EXPECT_NE(result.output.find(bad.string()), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("line 2"), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("noize"), std::string::npos) << result.output;
+    // The one YAML error format: file:line: key: what.
+    EXPECT_NE(result.output.find(bad.string() + ":2: noize: unknown key"), std::string::npos) << result.output;
+}
+
+// A ROS-like sensor file that declares its rates: measured at one of them, refused at another.
+TEST(MeasureCommand, ASensorFileDeclaresItsRates) {
+    const auto dir = test::test_output_dir("measure_cli_rates");
+    const auto ros50 = test::write_file(dir / "ros50.yaml", "name: ros\nstamp: {error_s: 0.001}\nrates_hz: [50]\n");
+    ASSERT_EQ(run_cli(measure_args(dir / "r.csv", "--sensor " + ros50.string()), dir).exit_code, 0);
+    const auto ros = test::write_file(dir / "ros.yaml", "name: ros\nstamp: {error_s: 0.001}\nrates_hz: [100]\n");
+    const auto refused = run_cli(measure_args(dir / "r2.csv", "--sensor " + ros.string()), dir);
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.output.find(ros.string() + ":3: rates_hz: sensor 'ros' does not apply at 50 Hz"), std::string::npos)
+        << refused.output;
 }
 
 TEST(MeasureCommand, RefusesContradictoryOptions) {
