@@ -16,7 +16,7 @@ MATRIX_DIR = os.path.join(SOURCE_DIR, "tests", "fixtures", "matrix")
 RUNS_HEADER = ("estimator,params,scenario,rate_hz,sensor,seed,joint,status,message,vel_rmse,"
                "acc_rmse,vel_nrmse,acc_nrmse,vel_max_abs,acc_max_abs,vel_delay_s,acc_delay_s,"
                "vel_jitter,acc_jitter,vel_within_3sigma,acc_within_3sigma,ns_per_sample,ns_p99,"
-               "ns_max,vel_nees,acc_nees")
+               "ns_max,vel_nees,acc_nees,vel_rest_rmse,vel_rest_max_abs")
 
 
 def environment_path(name):

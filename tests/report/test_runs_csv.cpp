@@ -43,9 +43,9 @@ TEST(RunsCsv, RowsWithEmptyCellsForMetricsThatDoNotApply) {
     const std::string text = runs_csv_text({ok, failed});
     const std::string expected =
         runs_csv_header() + "\n" +
-        "finite_difference,,toy,50,paper,1,1,ok,,0.5,12,,,,,,,,,,,3.25,,,,\n"
+        "finite_difference,,toy,50,paper,1,1,ok,,0.5,12,,,,,,,,,,,3.25,,,,,,\n"
         "finite_difference,,toy,50,paper,1,2,crashed,\"the worker process was killed by signal 11 "
-        "(Segmentation fault), at once\",,,,,,,,,,,,,,,,,\n";
+        "(Segmentation fault), at once\",,,,,,,,,,,,,,,,,,,\n";
     EXPECT_EQ(text, expected);
 }
 

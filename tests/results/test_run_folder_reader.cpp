@@ -71,7 +71,7 @@ TEST(RunFolderReader, MalformedFilesNameFileLineAndColumn) {
     ScratchDir dir;
     const fs::path file = dir / "bad_rows.csv";
     std::ofstream(file) << runs_csv_header() << "\n"
-                        << "kalman,,toy,50,paper,1,1,sleeping,,1,2,3,4,5,6,7,8,9,10,,,1,2,3,,\n";
+                        << "kalman,,toy,50,paper,1,1,sleeping,,1,2,3,4,5,6,7,8,9,10,,,1,2,3,,,,\n";
     try {
         read_run_rows(file);
         FAIL();
