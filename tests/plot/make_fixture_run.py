@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes tests/fixtures/plot_run/: a small run folder in the runner's schema
-(/work/notes/run-folder-schema.md, docs/figures.md) for the plotting tests.
+(docs/running-a-matrix.md "The run folder schema", docs/figures.md) for the plotting tests.
 
 The motions are analytic (so the truth is exact), the sensor adds seeded noise, and the
 estimates come from small Python versions of three estimators: backward finite differences,
