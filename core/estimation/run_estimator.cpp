@@ -78,8 +78,9 @@ void append(JointMatrix& matrix, std::span<const double> values) {
     matrix.data.insert(matrix.data.end(), values.begin(), values.end());
 }
 
-// An empty series with the log's joints, room for every sample.
-EstimationRun empty_run(const PositionLog& log, const RunOptions& options) {
+// An empty series with the log's joints, room for every sample (and every variance, when the
+// plugin reports them: growing those vectors would copy them and touch twice their pages).
+EstimationRun empty_run(const PositionLog& log, const RunOptions& options, bool variances) {
     const std::size_t n = log.joint_count();
     const std::size_t samples = log.sample_count();
     EstimationRun run;
@@ -92,6 +93,10 @@ EstimationRun empty_run(const PositionLog& log, const RunOptions& options) {
     out.time_s.reserve(samples);
     for (JointMatrix* m : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2})
         m->data.reserve(samples * n);
+    if (variances)
+        for (JointMatrix* m :
+             {&out.position_variance, &out.velocity_variance, &out.acceleration_variance})
+            m->data.reserve(samples * n);
     if (options.measure_update_time) run.update_time_ns.reserve(samples);
     return run;
 }
@@ -124,7 +129,7 @@ EstimationRun run_log_estimator(EstimatorInstance& instance, const PositionLog& 
     const std::size_t n = log.joint_count();
     const std::size_t samples = log.sample_count();
     const bool variances = instance.info().reports_variance;
-    EstimationRun run = empty_run(log, options);
+    EstimationRun run = empty_run(log, options, variances);
     if (samples == 0) return run;
     const std::vector<std::uint32_t> no_gaps(log.missed_samples.empty() ? samples : 0, 0);
     const std::span<const std::uint32_t> missed =
@@ -180,7 +185,7 @@ EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
     if (instance.info().is_log_estimator) return run_log_estimator(instance, log, options);
     const std::size_t samples = log.sample_count();
     const bool variances = instance.info().reports_variance;
-    EstimationRun run = empty_run(log, options);
+    EstimationRun run = empty_run(log, options, variances);
 
     for (std::size_t k = 0; k < samples; ++k) {
         const double t = log.time_s[k];

@@ -6,11 +6,13 @@
 #include "results/run_folder.hpp"
 #include "runner/child_process.hpp"
 #include "runner/run_execution.hpp"
+#include "scoring/scoring_truth.hpp"
 #include "sensor/sensor_model.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 namespace estbench {
@@ -136,6 +138,14 @@ int run_cell(const CellJob& job, int report_fd) {
         measure_error = std::string("measuring the cell's log failed: ") + e.what();
     }
 
+    // The truth's interpolator, checked and built once for the cell's runs rather than in each
+    // run's process. If it cannot be built, every run reports the error itself, as before.
+    std::optional<ScoringTruth> scoring_truth;
+    try {
+        scoring_truth.emplace(job.truth);
+    } catch (const std::exception&) {
+    }
+
     const KeepRule& keep = plan.matrix.keep;
     const TimeWindow window{keep.window_begin_s, keep.window_end_s};
     const double timeout_s = plan.matrix.timeout_s;
@@ -153,7 +163,8 @@ int run_cell(const CellJob& job, int report_fd) {
             rows = failure_rows(run, status, configuration.load_error);
         } else {
             const RunInputs inputs{run,    configuration,    job.truth, log,
-                                   sensor, plan.matrix.scoring, window, job.output_dir};
+                                   sensor, plan.matrix.scoring, window, job.output_dir,
+                                   scoring_truth ? &*scoring_truth : nullptr};
             const auto deadline = std::chrono::steady_clock::now() +
                                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_s));

@@ -70,7 +70,9 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
     scoring.delay_search_max_s = in.scoring.delay_search_max_s;
     std::vector<JointScore> scores;
     try {
-        scores = score_estimates(in.truth, estimation.estimates, scoring);
+        scores = in.scoring_truth != nullptr
+                     ? score_estimates(*in.scoring_truth, estimation.estimates, scoring)
+                     : score_estimates(in.truth, estimation.estimates, scoring);
     } catch (const std::exception& e) {
         return failure_rows(run, RunStatus::error, std::string("scoring failed: ") + e.what());
     }

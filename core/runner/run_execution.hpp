@@ -17,6 +17,8 @@
 
 namespace estbench {
 
+class ScoringTruth;
+
 struct RunInputs {
     const PlannedRun& run;
     const ResolvedConfiguration& configuration;
@@ -26,6 +28,8 @@ struct RunInputs {
     const MatrixScoring& scoring;
     TimeWindow keep_window;
     std::filesystem::path output_dir;  // kept estimates go to <output_dir>/estimates/<id>.csv
+    // `truth` prepared for scoring, shared by the cell's runs (null: prepared per run).
+    const ScoringTruth* scoring_truth = nullptr;
 };
 
 // Rows of runs.csv for the run (one per joint), with status ok, error or invalid_output.

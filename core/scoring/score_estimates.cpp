@@ -124,7 +124,13 @@ bool on_report_grid(const TruthInterpolator& truth, const double* times_s, std::
 std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                         const KinematicSeries& estimates,
                                         const ScoringOptions& options) {
-    const ScoringTruth prepared(truth);
+    return score_estimates(ScoringTruth(truth), estimates, options);
+}
+
+std::vector<JointScore> score_estimates(const ScoringTruth& prepared,
+                                        const KinematicSeries& estimates,
+                                        const ScoringOptions& options) {
+    const KinematicSeries& truth = prepared.series();
     const TruthInterpolator& dense = prepared.interpolator();
     const std::size_t joints = dense.joint_count();
     check_estimates(estimates, joints);

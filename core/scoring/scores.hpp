@@ -45,4 +45,11 @@ std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                         const KinematicSeries& estimates,
                                         const ScoringOptions& options);
 
+class ScoringTruth;
+// The same with the truth already prepared (scoring_truth.hpp): a matrix cell's runs share one,
+// built once per cell instead of once per run (its checks read every report time). Same scores.
+std::vector<JointScore> score_estimates(const ScoringTruth& truth,
+                                        const KinematicSeries& estimates,
+                                        const ScoringOptions& options);
+
 }  // namespace estbench

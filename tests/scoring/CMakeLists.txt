@@ -4,6 +4,7 @@ estbench_add_test(scoring_tests
     test_score_precision.cpp
     test_score_delay.cpp
     test_score_consistency.cpp
+    test_score_prepared_truth.cpp
     test_cpu_cost.cpp
     test_warmup_start.cpp
   LIBRARIES estbench_scoring estbench_sensor)
