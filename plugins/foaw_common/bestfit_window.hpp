@@ -39,7 +39,9 @@
 // times that error sum: extremes inside the narrowed band certainly pass the plain test,
 // extremes outside the widened band certainly fail it, and a window in between (a residual
 // within about 1e-12 S of the band edge, which quantized data produce) is decided by running
-// the plain test of that window. As for end-fit (endfit_window.hpp), this needs IEEE double
+// the plain test of that window. The hulls' intercept is fl(fl(S_x - b S_t) * fl(1/n)), within
+// 2 u |a_i| of the plain test's fl(fl(S_x - b S_t) / n): one more term of the error sum, far
+// below m (S >= |a_i|), so the certain decisions stay certain. As for end-fit (endfit_window.hpp), this needs IEEE double
 // arithmetic without contraction into fused multiply-adds (-ffp-contract=off).
 #pragma once
 
@@ -70,6 +72,10 @@ public:
     }
     // The least-squares line at t_k.
     double intercept() const { return (sum_x_ - slope_ * sum_t_) / n_; }
+    // The same within 2 ulps, by a multiplication with 1 / n (computed off the critical path):
+    // the slope's and the intercept's divisions in a row were ~20 % of a hull window's time,
+    // and the hull test only needs the intercept to within its margin (see above).
+    double intercept_near(double inverse_n) const { return (sum_x_ - slope_ * sum_t_) * inverse_n; }
 
 private:
     double sum_t_ = 0.0, sum_tt_ = 0.0, sum_x_ = 0.0, sum_tx_ = 0.0;
@@ -136,12 +142,15 @@ inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, do
     for (std::size_t i = 1; i <= w.intervals; ++i) {
         const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
         if (i >= 2) {
-            const double intercept = anchored ? 0.0 : sums.intercept();
             bool passes;
             if (i <= plain_windows) {
                 passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
-                                  : least_squares_line_passes(w, slope, intercept, i, band);
+                                  : least_squares_line_passes(w, slope, sums.intercept(), i, band);
             } else {
+                // The hulls decide with an intercept within 2 ulps of the plain test's (2 u |a_i|,
+                // inside the margin's share for |a_i|); a near-tie gets the exact one.
+                const double intercept =
+                    anchored ? 0.0 : sums.intercept_near(1.0 / static_cast<double>(i + 1));
                 if (i == std::max<std::size_t>(plain_windows, 1) + 1) {
                     scratch.upper.clear();
                     scratch.lower.clear();
@@ -170,7 +179,7 @@ inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, do
                 } else {  // a near-tie, or not finite: the plain test decides
                     ++choice.exact_checks;
                     passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
-                                      : least_squares_line_passes(w, slope, intercept, i, band);
+                                      : least_squares_line_passes(w, slope, sums.intercept(), i, band);
                 }
             }
             if (!passes) break;
