@@ -127,6 +127,9 @@ ActuatorFile read_actuator_file(const std::filesystem::path& path) {
                          "key 'home_q_rad[" + std::to_string(j) + "]': expected a finite number");
                 file.home_q_rad.push_back(q);
             }
+        } else if (key == "rated_payload_kg") {
+            file.rated_payload_kg = read_number(path, value, key, true);
+            file.rated_payload_line = entry.first.Mark().line + 1;
         } else if (key == "joints") {
             if (!value.IsMap() || value.size() == 0)
                 fail(path, value.Mark(), "key 'joints': expected a map from joint name to settings");
@@ -141,7 +144,7 @@ ActuatorFile read_actuator_file(const std::filesystem::path& path) {
         } else {
             fail(path, entry.first.Mark(),
                  "unknown key '" + key +
-                     "' (expected robot, end_effector_link, home_q_rad, joints)");
+                     "' (expected robot, end_effector_link, home_q_rad, rated_payload_kg, joints)");
         }
     }
     if (file.end_effector_link.empty()) fail(path, root.Mark(), "missing key 'end_effector_link'");

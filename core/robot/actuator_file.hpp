@@ -1,5 +1,5 @@
 // The robot side file: what a URDF cannot hold (actuator peak torques, joint friction, encoder
-// resolution, the home configuration, the end-effector link). Internal to core/robot.
+// resolution, the home configuration, the end-effector link, the rated payload). Internal to core/robot.
 #pragma once
 
 #include <filesystem>
@@ -27,6 +27,8 @@ struct ActuatorFile {
     int end_effector_line = 0;
     std::vector<double> home_q_rad;
     int home_line = 0;
+    std::optional<double> rated_payload_kg;  // the maker's rated payload; absent: not known
+    int rated_payload_line = 0;
     std::vector<ActuatorSpec> joints;  // in file order
 };
 

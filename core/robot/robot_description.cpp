@@ -83,6 +83,9 @@ RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
     robot.base_link = tree.root_link;
     robot.links = tree.links;
     robot.end_effector_link = side.end_effector_link;
+    robot.rated_payload_kg = side.rated_payload_kg;
+    if (side.rated_payload_kg)
+        robot.rated_payload_where = side_file.string() + ":" + std::to_string(side.rated_payload_line);
 
     std::map<std::string, const ActuatorSpec*> specs;
     for (const ActuatorSpec& spec : side.joints) specs.emplace(spec.joint_name, &spec);

@@ -56,6 +56,10 @@ struct RobotDescription {
     std::vector<std::string> locked_joints;
     std::string end_effector_link;          // the frame that IK and FK refer to
     std::vector<double> home_q_rad;         // named "home" configuration from the side file
+    // The maker's rated payload (kg) from the side file, and "file:line" of it there, for the
+    // scenario guard's message; absent when the side file does not give one.
+    std::optional<double> rated_payload_kg;
+    std::string rated_payload_where;
 
     std::size_t joint_count() const { return joints.size(); }
 };

@@ -5,6 +5,11 @@ add_library(estbench_scenario STATIC
   scenario_angles.cpp
   joint_targets.cpp
   waypoint_trajectory_reader.cpp
+  motion_builder.cpp
+  cartesian_path_reader.cpp
+  limit_messages.cpp
+  realism_guards.cpp
+  path_tracking_error.cpp
   oscillation_trajectory_reader.cpp
   scenario_loader.cpp
   scenario_hash.cpp

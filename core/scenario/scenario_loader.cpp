@@ -1,5 +1,6 @@
 // load_scenario: the top level of a scenario file (see docs/scenarios.md for every key).
 #include "hashing/sha256.hpp"
+#include "scenario/realism_guards.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_hash.hpp"
 #include "scenario/scenario_node.hpp"
@@ -69,7 +70,8 @@ std::optional<PayloadSpec> read_payload(const ScenarioNode& node) {
 
 Scenario load_scenario(const std::filesystem::path& file) {
     const ScenarioNode root = ScenarioNode::root(file, parse_file(file));
-    root.require_mapping({"name", "description", "robot", "simulation", "payload", "trajectory", "sensor"});
+    root.require_mapping({"name", "description", "robot", "simulation", "payload", "trajectory", "sensor",
+                          "realism", "allow_unrealistic"});
 
     Scenario scenario;
     scenario.file = file;
@@ -88,7 +90,11 @@ Scenario load_scenario(const std::filesystem::path& file) {
     }
 
     scenario.simulation = read_simulation(root.child("simulation"));
+    scenario.realism = read_realism_bounds(root);
     scenario.payload = read_payload(root.child("payload"));
+    if (scenario.payload)
+        check_payload_rating(root.child("payload").child("mass_kg"), scenario.payload->mass_kg, scenario.robot,
+                             scenario.realism);
 
     const ScenarioNode trajectory = root.required("trajectory");
     if (!trajectory.yaml().IsMap()) trajectory.fail("expected a mapping with a type: key");
@@ -98,17 +104,27 @@ Scenario load_scenario(const std::filesystem::path& file) {
     try {
         TrajectoryReading reading =
             type == "waypoints"
-                ? read_waypoint_trajectory(trajectory, scenario.robot, scenario.payload.has_value())
+                ? read_waypoint_trajectory(trajectory, scenario.robot, scenario.payload.has_value(),
+                                           scenario.realism)
                 : read_oscillation_trajectory(trajectory, scenario.robot, type);
         scenario.reference = std::move(reading.reference);
         scenario.milestones = std::move(reading.milestones);
         scenario.payload_events = std::move(reading.payload_events);
+        scenario.segments = std::move(reading.segments);
     } catch (const TrajectoryError& e) {
         trajectory.fail(e.what());
     } catch (const SimulationError& e) {  // forward/inverse kinematics refused the robot model
         trajectory.fail(std::string("kinematics failed: ") + e.what());
     }
     scenario.duration_s = scenario.reference->duration_s();
+    if (scenario.segments.empty()) {  // sinusoids, chirps: one segment, the whole motion
+        ScenarioSegment whole;
+        whole.name = type;
+        whole.kind = type;
+        whole.where = trajectory.where();
+        whole.duration_s = scenario.duration_s;
+        scenario.segments.push_back(std::move(whole));
+    }
 
     if (const ScenarioNode sensor = root.child("sensor"); sensor.present()) {
         try {

@@ -1,5 +1,8 @@
-// The pipeline from a loaded scenario to its ground truth.
+// The pipeline from a loaded scenario to its ground truth, with the simulation-time realism
+// guard: a truth the real arm could not produce never reaches an estimator.
+#include "scenario/realism_guards.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/scenario_realism.hpp"
 
 namespace estbench {
 
@@ -14,7 +17,11 @@ SimulationResult simulate_scenario(const Scenario& scenario, double report_rate_
     options.control = true;
     options.payload = scenario.payload;
     options.payload_events = scenario.payload_events;
-    return simulate(scenario.robot, *scenario.reference, options);
+    SimulationResult result = simulate(scenario.robot, *scenario.reference, options);
+    if (const auto violation =
+            simulated_realism_violation(scenario, summarize_realism(scenario, result, report_rate_hz)))
+        throw RealismError(*violation);
+    return result;
 }
 
 }  // namespace estbench

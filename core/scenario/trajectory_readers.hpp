@@ -1,6 +1,7 @@
 // The `trajectory:` section of a scenario file, by its `type`:
-//   waypoints   minimum-jerk joint moves through joint or Cartesian waypoints, with dwells and
-//               grasp/release events (waypoint_trajectory_reader.cpp)
+//   waypoints   minimum-jerk joint moves through joint or Cartesian waypoints, continuous
+//               Cartesian paths (circle, figure-eight, via points; cartesian_path_reader.cpp),
+//               dwells and grasp/release events (waypoint_trajectory_reader.cpp)
 //   sinusoids   one sinusoid per joint, with smooth ramps (oscillation_trajectory_reader.cpp)
 //   chirp       one linear or exponential chirp per joint, with smooth ramps (same file)
 #pragma once
@@ -18,11 +19,13 @@ struct TrajectoryReading {
     std::shared_ptr<const ReferenceTrajectory> reference;
     std::vector<ScenarioMilestone> milestones;
     std::vector<PayloadEvent> payload_events;  // sorted by time
+    std::vector<ScenarioSegment> segments;     // empty: the loader makes one for the whole
 };
 
 // `has_payload`: whether the scenario has a payload: section (grasp and release need one).
-TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory,
-                                           const RobotDescription& robot, bool has_payload);
+// `realism`: the bounds the targets are checked against (workspace floor).
+TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory, const RobotDescription& robot,
+                                           bool has_payload, const ScenarioRealismBounds& realism);
 
 // `type` is "sinusoids" or "chirp".
 TrajectoryReading read_oscillation_trajectory(const ScenarioNode& trajectory,

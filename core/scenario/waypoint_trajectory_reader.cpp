@@ -1,8 +1,14 @@
-// trajectory: {type: waypoints, ...} -> a JointSegmentTrajectory and the payload events.
+// trajectory: {type: waypoints, ...} -> the reference (joint moves, dwells, Cartesian paths),
+// its segments and the payload events.
+#include "scenario/cartesian_path_reader.hpp"
 #include "scenario/joint_targets.hpp"
+#include "scenario/limit_messages.hpp"
+#include "scenario/motion_builder.hpp"
+#include "scenario/realism_guards.hpp"
 #include "scenario/scenario_angles.hpp"
 #include "scenario/trajectory_readers.hpp"
 #include "trajectory/joint_segment_trajectory.hpp"
+#include "trajectory/move_limit_check.hpp"
 #include "trajectory/segment_timing.hpp"
 
 #include <sstream>
@@ -31,8 +37,8 @@ std::vector<double> default_configuration(const RobotDescription& robot) {
     return std::vector<double>(robot.joint_count(), 0.0);
 }
 
-TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory,
-                                           const RobotDescription& robot, bool has_payload) {
+TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory, const RobotDescription& robot,
+                                           bool has_payload, const ScenarioRealismBounds& realism) {
     trajectory.require_mapping({"type", "speed_limit_fraction", "acceleration_limit_deg_s2", "start",
                                 "start_dwell_s", "waypoints"});
     SegmentTimingPolicy policy;
@@ -56,55 +62,55 @@ TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory,
     if (const ScenarioNode start = trajectory.child("start"); start.present()) {
         start.require_mapping({ESTBENCH_TARGET_KEYS});
         start_q = read_joint_target(start, robot, start_q);
+        check_above_floor(start, forward_kinematics(robot, start_q).position_m, "the start", realism);
     } else {
         check_joint_ranges(trajectory, robot, start_q);
     }
 
     TrajectoryReading reading;
-    std::vector<JointSegment> segments;
-    double time_s = 0.0;
+    MotionBuilder builder(start_q);
     reading.milestones.push_back({"start", 0.0});
     if (const ScenarioNode dwell = trajectory.child("start_dwell_s"); dwell.present()) {
         const double dwell_s = dwell.as_non_negative_number();
-        if (dwell_s > 0.0) {
-            segments.push_back({start_q, dwell_s});
-            time_s += dwell_s;
-        }
+        if (dwell_s > 0.0) builder.add_move("start_dwell", "dwell", dwell.where(), start_q, dwell_s);
     }
+    const PathReadingContext path_context{robot, policy, limits, realism};
 
     const ScenarioNode waypoints = trajectory.required("waypoints");
     waypoints.require_list();
-    std::vector<double> previous_q = start_q;
     bool holding = false;
     for (std::size_t i = 0; i < waypoints.size(); ++i) {
         const ScenarioNode waypoint = waypoints.element(i);
-        waypoint.require_mapping({"name", ESTBENCH_TARGET_KEYS, "duration_s", "dwell_s", "event"});
+        waypoint.require_mapping({"name", ESTBENCH_TARGET_KEYS, "curve", "duration_s", "dwell_s", "event"});
         const std::string name = waypoint.child("name").present()
                                      ? waypoint.child("name").as_identifier()
                                      : "waypoint_" + std::to_string(i + 1);
         const std::string label = waypoint.key() + " (" + name + ")";
         const ScenarioNode labelled(waypoint.file(), waypoint.yaml(), label, waypoint.line());
-        const std::vector<double> target_q = read_joint_target(labelled, robot, previous_q);
+        const std::vector<double> previous_q = builder.current_q_rad();
 
-        double duration_s = 0.0;
-        if (const ScenarioNode given = labelled.child("duration_s"); given.present()) {
-            duration_s = given.as_positive_number();
-            if (const auto violation = find_speed_limit_violation(previous_q, target_q, duration_s, limits)) {
-                const std::size_t j = violation->joint;
-                given.fail("a " + format_number(duration_s) + " s move is faster than the limits allow: joint " +
-                           std::to_string(j + 1) + " (" + robot.joints[j].name + ") would peak at " +
-                           format_number(radians_to_degrees(violation->peak_speed_rad_s)) +
-                           " °/s, above its limit of " +
-                           format_number(radians_to_degrees(violation->limit_rad_s)) +
-                           " °/s; it needs at least " + format_number(violation->shortest_duration_s) +
-                           " s (omit duration_s for the shortest move within the limits)");
-            }
+        if (labelled.child("curve").present()) {
+            read_cartesian_path(labelled, name, path_context, builder);
         } else {
-            duration_s = shortest_segment_duration_s(previous_q, target_q, limits, policy);
+            const std::vector<double> target_q = read_joint_target(labelled, robot, previous_q);
+            check_above_floor(labelled, forward_kinematics(robot, target_q).position_m, "the target", realism);
+            double duration_s = 0.0;
+            if (const ScenarioNode given = labelled.child("duration_s"); given.present()) {
+                duration_s = given.as_positive_number();
+                const MoveLimitCheck check = check_move_limits(previous_q, target_q, duration_s, limits,
+                                                               policy.acceleration_limit_rad_s2, policy.rounding_s);
+                if (!check.violations.empty())
+                    given.fail("a " + format_number(duration_s) + " s move is faster than the limits allow: " +
+                               describe_limit_excesses(robot, check.violations) + "; it needs at least " +
+                               format_number(check.shortest_duration_s) +
+                               " s for all of them (omit duration_s for the shortest move within "
+                               "speed_limit_fraction of the limits)");
+            } else {
+                duration_s = shortest_segment_duration_s(previous_q, target_q, limits, policy);
+            }
+            builder.add_move(name, "move", labelled.where(), target_q, duration_s);
         }
-        segments.push_back({target_q, duration_s});
-        time_s += duration_s;
-        reading.milestones.push_back({name, time_s});
+        reading.milestones.push_back({name, builder.time_s()});
 
         if (const ScenarioNode event = labelled.child("event"); event.present()) {
             const std::string kind = event.as_choice({"grasp", "release"});
@@ -112,19 +118,17 @@ TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory,
             if (kind == "grasp" && holding) event.fail("grasp while the hand already holds the payload");
             if (kind == "release" && !holding) event.fail("release while the hand holds nothing");
             holding = kind == "grasp";
-            reading.payload_events.push_back({time_s, holding});
-            reading.milestones.push_back({kind, time_s});
+            reading.payload_events.push_back({builder.time_s(), holding});
+            reading.milestones.push_back({kind, builder.time_s()});
         }
         if (const ScenarioNode dwell = labelled.child("dwell_s"); dwell.present()) {
             const double dwell_s = dwell.as_non_negative_number();
-            if (dwell_s > 0.0) {
-                segments.push_back({target_q, dwell_s});
-                time_s += dwell_s;
-            }
+            if (dwell_s > 0.0)
+                builder.add_move(name + "_dwell", "dwell", dwell.where(), builder.current_q_rad(), dwell_s);
         }
-        previous_q = target_q;
     }
-    reading.reference = std::make_shared<JointSegmentTrajectory>(start_q, std::move(segments));
+    reading.reference = builder.build();
+    reading.segments = builder.take_segments();
     return reading;
 }
 

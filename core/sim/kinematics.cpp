@@ -3,6 +3,7 @@
 
 #include "sim/arm_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -69,6 +70,19 @@ Pose forward_kinematics(const RobotDescription& robot, const std::vector<double>
     return to_pose(pose_at(model, state, q_rad));
 }
 
+std::vector<Pose> forward_kinematics_path(const RobotDescription& robot,
+                                         const std::vector<std::vector<double>>& q_rad) {
+    ArmModel model(robot, std::nullopt, false);
+    SimTK::State state = model.realize_topology();
+    std::vector<Pose> poses;
+    poses.reserve(q_rad.size());
+    for (const std::vector<double>& q : q_rad) {
+        check_q(robot, q, "forward_kinematics_path");
+        poses.push_back(to_pose(pose_at(model, state, q)));
+    }
+    return poses;
+}
+
 std::vector<double> gravity_torques(const RobotDescription& robot, const std::vector<double>& q_rad,
                                     const std::optional<PayloadSpec>& payload) {
     check_q(robot, q_rad, "gravity_torques");
@@ -84,41 +98,94 @@ std::vector<double> gravity_torques(const RobotDescription& robot, const std::ve
     return out;
 }
 
-std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot, const Pose& target,
-                                                      const std::vector<double>& seed_q_rad,
-                                                      bool match_orientation, double tolerance_m) {
-    check_q(robot, seed_q_rad, "inverse_kinematics");
-    constexpr double orientation_tolerance_rad = 1e-3;
+namespace {
+
+// Simbody's Assembler set up once for a robot: a marker at the end-effector origin (and an
+// orientation sensor for its frame), with the limited joints restricted to their ranges. One
+// solver serves every knot of a path, so the Simbody system is built once, not per knot.
+class IkSolver {
+public:
+    IkSolver(const RobotDescription& robot, bool match_orientation, double tolerance_m)
+        : robot_(robot), model_(robot, std::nullopt, false), state_(model_.realize_topology()),
+          assembler_(model_.system()), match_orientation_(match_orientation), tolerance_m_(tolerance_m) {
+        assembler_.setAccuracy(1e-12);
+        markers_ = new SimTK::Markers();
+        marker_ = markers_->addMarker("end_effector", model_.end_effector_body(), model_.end_effector_in_body().p());
+        assembler_.adoptAssemblyGoal(markers_);
+        if (match_orientation) {
+            sensors_ = new SimTK::OrientationSensors();
+            sensor_ = sensors_->addOSensor("end_effector", model_.end_effector_body(), model_.end_effector_in_body().R());
+            assembler_.adoptAssemblyGoal(sensors_);
+        }
+        for (std::size_t j = 0; j < robot.joint_count(); ++j) {
+            const JointDescription& joint = robot.joints[j];
+            if (joint.lower_rad && joint.upper_rad)
+                assembler_.restrictQ(model_.joint(j).getMobilizedBodyIndex(), SimTK::MobilizerQIndex(0),
+                                     *joint.lower_rad, *joint.upper_rad);
+        }
+        assembler_.initialize(state_);
+    }
+
+    void set_target(const Pose& target) {
+        target_ = to_transform(target);
+        markers_->moveOneObservation(markers_->getObservationIxForMarker(marker_), target_.p());
+        if (sensors_) sensors_->moveOneObservation(sensors_->getObservationIxForOSensor(sensor_), target_.R());
+    }
+
+    // A solution started from `seed`, its continuous joints on the turn nearest `near`; nullopt
+    // when the Assembler does not converge within the limits and the tolerances.
+    std::optional<std::vector<double>> solve_from(const std::vector<double>& seed, const std::vector<double>& near) {
+        const std::size_t n = robot_.joint_count();
+        const std::vector<double> zero(n, 0.0);
+        model_.set_state(state_, 0.0, seed.data(), zero.data());
+        try {
+            assembler_.assemble(state_);
+        } catch (const std::exception&) {
+            return std::nullopt;
+        }
+        std::vector<double> q(n);
+        for (std::size_t j = 0; j < n; ++j) {
+            q[j] = model_.joint(j).getAngle(state_);
+            if (!robot_.joints[j].lower_rad)
+                q[j] -= 2.0 * SimTK::Pi * std::round((q[j] - near[j]) / (2.0 * SimTK::Pi));
+        }
+        if (!within_limits(robot_, q)) return std::nullopt;
+        const SimTK::Transform X = pose_at(model_, state_, q);
+        const double position_error_m = (X.p() - target_.p()).norm();
+        const double angle_error_rad = (~X.R() * target_.R()).convertRotationToAngleAxis()[0];
+        constexpr double orientation_tolerance_rad = 1e-3;
+        if (position_error_m <= tolerance_m_ &&
+            (!match_orientation_ || std::abs(angle_error_rad) <= orientation_tolerance_rad))
+            return q;
+        return std::nullopt;
+    }
+
+private:
+    const RobotDescription& robot_;
+    ArmModel model_;
+    SimTK::State state_;
+    SimTK::Assembler assembler_;
+    SimTK::Markers* markers_ = nullptr;  // owned by the assembler
+    SimTK::Markers::MarkerIx marker_;
+    SimTK::OrientationSensors* sensors_ = nullptr;
+    SimTK::OrientationSensors::OSensorIx sensor_;
+    SimTK::Transform target_;
+    bool match_orientation_;
+    double tolerance_m_;
+};
+
+double largest_joint_change(const std::vector<double>& a, const std::vector<double>& b) {
+    double largest = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j) largest = std::max(largest, std::abs(a[j] - b[j]));
+    return largest;
+}
+
+// The seed, then fixed restarts (the Assembler is a local optimizer); of the solutions found,
+// the one nearest the seed (largest joint change), so that consecutive targets stay on one
+// IK branch. A solution within 0.05 rad of the seed is taken at once: none can be nearer by much.
+std::optional<std::vector<double>> nearest_solution(IkSolver& solver, const RobotDescription& robot,
+                                                    const std::vector<double>& seed_q_rad) {
     const std::size_t n = robot.joint_count();
-    ArmModel model(robot, std::nullopt, false);
-    SimTK::State state = model.realize_topology();
-    const SimTK::Transform X_target = to_transform(target);
-
-    // Simbody's Assembler: a marker at the end-effector origin (and an orientation sensor for
-    // its frame), with the limited joints restricted to their ranges.
-    SimTK::Assembler assembler(model.system());
-    assembler.setAccuracy(1e-12);
-    auto* markers = new SimTK::Markers();
-    const auto marker = markers->addMarker("end_effector", model.end_effector_body(), model.end_effector_in_body().p());
-    assembler.adoptAssemblyGoal(markers);
-    SimTK::OrientationSensors* sensors = nullptr;
-    SimTK::OrientationSensors::OSensorIx sensor;
-    if (match_orientation) {
-        sensors = new SimTK::OrientationSensors();
-        sensor = sensors->addOSensor("end_effector", model.end_effector_body(), model.end_effector_in_body().R());
-        assembler.adoptAssemblyGoal(sensors);
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-        const JointDescription& joint = robot.joints[j];
-        if (joint.lower_rad && joint.upper_rad)
-            assembler.restrictQ(model.joint(j).getMobilizedBodyIndex(), SimTK::MobilizerQIndex(0), *joint.lower_rad,
-                                *joint.upper_rad);
-    }
-    assembler.initialize(state);
-    markers->moveOneObservation(markers->getObservationIxForMarker(marker), X_target.p());
-    if (sensors) sensors->moveOneObservation(sensors->getObservationIxForOSensor(sensor), X_target.R());
-
-    // The seed first; then a few fixed restarts, since the Assembler is a local optimizer.
     std::vector<std::vector<double>> seeds{clamp_to_limits(robot, seed_q_rad)};
     if (robot.home_q_rad.size() == n) seeds.push_back(robot.home_q_rad);
     for (double offset : {0.5, -0.5, 1.0, -1.0}) {
@@ -126,31 +193,52 @@ std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& ro
         for (std::size_t j = 0; j < n; ++j) shifted[j] += (j % 2 == 0 ? offset : -offset);
         seeds.push_back(clamp_to_limits(robot, shifted));
     }
-
+    std::optional<std::vector<double>> best;
+    double best_change = INFINITY;
     for (const std::vector<double>& seed : seeds) {
-        const std::vector<double> zero(n, 0.0);
-        model.set_state(state, 0.0, seed.data(), zero.data());
-        try {
-            assembler.assemble(state);
-        } catch (const std::exception&) {
-            continue;  // this start did not converge; try the next
+        std::optional<std::vector<double>> q = solver.solve_from(seed, seed_q_rad);
+        if (!q) continue;
+        const double change = largest_joint_change(*q, seed_q_rad);
+        if (change < best_change) {
+            best_change = change;
+            best = std::move(q);
         }
-        std::vector<double> q(n);
-        for (std::size_t j = 0; j < n; ++j) {
-            q[j] = model.joint(j).getAngle(state);
-            // Continuous joints: the turn nearest the seed.
-            if (!robot.joints[j].lower_rad)
-                q[j] -= 2.0 * SimTK::Pi * std::round((q[j] - seed_q_rad[j]) / (2.0 * SimTK::Pi));
-        }
-        if (!within_limits(robot, q)) continue;
-        const SimTK::Transform X = pose_at(model, state, q);
-        const double position_error_m = (X.p() - X_target.p()).norm();
-        const double angle_error_rad = (~X.R() * X_target.R()).convertRotationToAngleAxis()[0];
-        if (position_error_m <= tolerance_m &&
-            (!match_orientation || std::abs(angle_error_rad) <= orientation_tolerance_rad))
-            return q;
+        if (best_change < 0.05) break;
     }
-    return std::nullopt;
+    return best;
+}
+
+}  // namespace
+
+std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot, const Pose& target,
+                                                      const std::vector<double>& seed_q_rad,
+                                                      bool match_orientation, double tolerance_m) {
+    check_q(robot, seed_q_rad, "inverse_kinematics");
+    IkSolver solver(robot, match_orientation, tolerance_m);
+    solver.set_target(target);
+    return nearest_solution(solver, robot, seed_q_rad);
+}
+
+IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
+                                     const std::vector<double>& seed_q_rad, double tolerance_m) {
+    check_q(robot, seed_q_rad, "inverse_kinematics_path");
+    IkSolver solver(robot, true, tolerance_m);
+    IkPathResult result;
+    std::vector<double> previous = seed_q_rad;
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+        solver.set_target(targets[k]);
+        // Knots are close together: the previous knot's solution is the natural start, and
+        // the restarts are only a fallback.
+        std::optional<std::vector<double>> q = solver.solve_from(previous, previous);
+        if (!q) q = nearest_solution(solver, robot, previous);
+        if (!q) {
+            result.failed_knot = k;
+            return result;
+        }
+        result.q_rad.push_back(*q);
+        previous = *q;
+    }
+    return result;
 }
 
 }  // namespace estbench

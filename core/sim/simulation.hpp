@@ -107,15 +107,31 @@ struct Pose {
 };
 
 Pose forward_kinematics(const RobotDescription& robot, const std::vector<double>& q_rad);
+// The same for many configurations, with one Simbody model (for a whole simulated path).
+std::vector<Pose> forward_kinematics_path(const RobotDescription& robot,
+                                          const std::vector<std::vector<double>>& q_rad);
 
 // Joint angles that put the end effector at target.position_m (and, when match_orientation,
-// at its rotation), starting from seed_q_rad; std::nullopt when no solution within
+// at its rotation), starting from seed_q_rad and a few fixed restarts, and of the solutions
+// found the one nearest seed_q_rad (largest joint change), so that a move and its reverse
+// land on the same IK branch; std::nullopt when no solution within
 // tolerance_m (and ~1e-3 rad of orientation) exists inside the joint limits.
 std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot,
                                                       const Pose& target,
                                                       const std::vector<double>& seed_q_rad,
                                                       bool match_orientation = true,
                                                       double tolerance_m = 1e-5);
+
+// Inverse kinematics along a path of poses (position and orientation), each knot started
+// from the previous knot's solution (the first from seed_q_rad), so that the solutions follow
+// one IK branch; continuous joints stay on the turn nearest the previous knot. q_rad holds the
+// solutions found; failed_knot, when set, is the first pose without a solution.
+struct IkPathResult {
+    std::vector<std::vector<double>> q_rad;
+    std::optional<std::size_t> failed_knot;
+};
+IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
+                                     const std::vector<double>& seed_q_rad, double tolerance_m = 1e-5);
 
 // Joint torques (N·m) that hold the arm still at q_rad against gravity, with or without the
 // payload in the hand: used by tests and by the realism report.
