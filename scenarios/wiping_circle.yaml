@@ -1,12 +1,12 @@
-# Wiping a table: the hand, pointing down, wipes two full circles of radius 8 cm at table
-# height without stopping, then returns Home. Written as one curve (trajectory waypoint with
+# Wiping a table: from a pose 10 cm above the table the hand, pointing down, wipes two full
+# circles of radius 8 cm at table height without stopping, then lifts off. Written as one curve (trajectory waypoint with
 # curve: {kind: circle}); estbench solves inverse kinematics along it and times it so that
 # every joint stays within speed_limit_fraction of its speed limit and within
 # acceleration_limit_deg_s2. Every key and unit: docs/scenarios.md.
 name: wiping_circle
 description: >
-  Table wiping: from Home down to the table, two continuous circles of radius 8 cm at table
-  height with the hand pointing down, back Home.
+  Table wiping: from 10 cm above the table down onto it, two continuous circles of radius
+  8 cm at table height with the hand pointing down, lift off.
 
 robot:
   urdf: ../robots/jaco2/j2n6s300.urdf
@@ -24,7 +24,9 @@ trajectory:
   type: waypoints
   speed_limit_fraction: 0.9
   acceleration_limit_deg_s2: 200
-  start: {named: home}
+  start:                             # above the circle's start, reached by IK from Home
+    position_m: [0.48, -0.30, 0.15]
+    orientation_rpy_deg: [180, 0, 90]  # the hand's z axis points down
   start_dwell_s: 0.3
   waypoints:
     - name: wipe                       # an approach move to the circle's start comes first
@@ -33,9 +35,9 @@ trajectory:
         center_m: [0.40, -0.30, 0.05]  # 5 cm above the table: the hand's centre over a sponge
         radius_m: 0.08
         turns: 2
-      orientation_rpy_deg: [180, 0, 90]  # the hand's z axis points down
-    - name: home
-      named: home
+      orientation_rpy_deg: [180, 0, 90]  # the hand's z axis keeps pointing down
+    - name: lift_off
+      offset_m: [0.0, 0.0, 0.10]
       dwell_s: 0.3
 
 sensor:

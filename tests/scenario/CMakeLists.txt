@@ -3,7 +3,7 @@
 foreach(unit scenario_node truth_rate)
   estbench_add_test(test_${unit} SOURCES test_${unit}.cpp LIBRARIES estbench_scenario)
 endforeach()
-foreach(unit scenario_errors shipped_scenarios scenario_hash simulate_scenario)
+foreach(unit scenario_errors shipped_scenarios scenario_hash simulate_scenario cartesian_path realism_guards)
   estbench_add_test(test_${unit} SOURCES test_${unit}.cpp LIBRARIES estbench_scenario)
 endforeach()
 foreach(unit position_log_csv truth_csv realism_table)
