@@ -6,11 +6,11 @@
 # uniform noise on +-0.026 rad; the Kalman filter with q = 0.01; end-fit and best-fit FOAW with
 # the band d = 0.026 rad (band = 0: the sensor's noise bound, which is 0.026 rad for
 # paper_uniform) -- and extends it across sampling rates (50 Hz to 10 kHz), to the Jaco2's real
-# encoder quantization, to a third scenario (a chirp), and across tuning: a Kalman q sweep for
+# encoder quantization, to a chirp, a wiping circle and a hand-over, and across tuning: a Kalman q sweep for
 # the delay/overshoot trade-off, FOAW window caps and both best-fit band tests.
 #
-# 3 scenarios x 5 rates x 2 sensors x 10 seeds = 300 cells; 36 estimator configurations of
-# 13 plugins: 10,800 runs, every one of them at every rate with every seed. Then the tuning
+# 5 scenarios x 5 rates x 2 sensors x 10 seeds = 500 cells; 36 estimator configurations of
+# 13 plugins: 18,000 runs, every one of them at every rate with every seed. Then the tuning
 # section below tunes every plugin per rate and sensor on seeds the leaderboard never trains on.
 name: default                   # the run folder: results/default
 
@@ -18,6 +18,8 @@ scenarios:                      # files, relative to this file's folder
   - pick_and_place.yaml
   - periodic_toy.yaml
   - chirp.yaml
+  - wiping_circle.yaml          # two continuous 8 cm circles at table height (10.3 s)
+  - handover.yaml               # a 1.6 kg hand-over with 1 s and 1.5 s still periods (15.0 s)
 
 rates_hz: [50, 100, 500, 1000, 10000]   # sampling rates of the position sensor (Hz)
 truth_rate_hz: 10000                     # the dense simulated truth every rate samples (Hz)

@@ -103,6 +103,7 @@ std::string provenance_json_text(const Provenance& p) {
         o.text("name", scenario.name);
         o.text("file", scenario.file);
         o.text("content_hash", scenario.content_hash);
+        o.raw("allow_unrealistic", scenario.allow_unrealistic ? "true" : "false");
         scenarios.push_back(o.str());
     }
     top.raw("scenarios", array(scenarios, 2));

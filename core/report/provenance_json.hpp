@@ -21,6 +21,7 @@ struct ScenarioProvenance {
     std::string name;
     std::string file;
     std::string content_hash;  // the scenario module's content hash (keys the truth cache)
+    bool allow_unrealistic = false;  // the scenario turned the realism guards off
 };
 
 struct Provenance {

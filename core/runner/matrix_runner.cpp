@@ -373,7 +373,7 @@ Provenance make_provenance(const MatrixRunOptions& options, const MatrixPlan& pl
         p.plugins.push_back({info.id, info.version, info.file.string(), hash});
     }
     for (const Scenario& s : plan.scenarios)
-        p.scenarios.push_back({s.name, s.file.string(), s.content_hash});
+        p.scenarios.push_back({s.name, s.file.string(), s.content_hash, s.realism.allow_unrealistic});
     for (const MetricColumn& c : metric_columns())
         if (c.host_dependent) p.host_dependent_columns.emplace_back(c.name);
     p.clock_overhead_ns = steady_clock_overhead_ns();

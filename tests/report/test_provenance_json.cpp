@@ -29,7 +29,8 @@ TEST(ProvenanceJson, ReadsBackWithEveryField) {
     p.jobs = 2;
     p.truth_rate_hz = 10000;
     p.plugins = {{"kalman", "1.0.0", "/x/kalman.so", std::string(64, '1')}};
-    p.scenarios = {{"toy", "scenarios/toy.yaml", std::string(64, '2')}};
+    p.scenarios = {{"toy", "scenarios/toy.yaml", std::string(64, '2')},
+                   {"heavy", "scenarios/heavy.yaml", std::string(64, '3'), true}};
     p.runs_by_status = {{"ok", 10}, {"crashed", 1}};
     p.runs_planned = 11;
     p.host_dependent_columns = {"ns_per_sample", "ns_p99", "ns_max"};
@@ -47,6 +48,8 @@ TEST(ProvenanceJson, ReadsBackWithEveryField) {
     EXPECT_EQ(tree.get<std::string>("matrix.shard"), "2/4");
     EXPECT_EQ(tree.get<double>("matrix.truth_rate_hz"), 10000);
     EXPECT_EQ(tree.get_child("plugins").front().second.get<std::string>("sha256"), std::string(64, '1'));
+    EXPECT_FALSE(tree.get_child("scenarios").front().second.get<bool>("allow_unrealistic"));
+    EXPECT_TRUE(tree.get_child("scenarios").back().second.get<bool>("allow_unrealistic"));
     EXPECT_EQ(tree.get<int>("runs.ok"), 10);
     EXPECT_EQ(tree.get<int>("runs.planned"), 11);
     EXPECT_EQ(tree.get_child("timing.host_dependent_columns").size(), 3u);

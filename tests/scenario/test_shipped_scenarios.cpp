@@ -52,7 +52,7 @@ TEST_P(ShippedScenario, LoadsWithinTheLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
-                         ::testing::Values("pick_and_place", "periodic_toy", "chirp", "fast_reversals"));
+                         ::testing::Values("pick_and_place", "periodic_toy", "chirp", "fast_reversals", "handover"));
 
 double milestone_time(const Scenario& s, const std::string& name) {
     for (const auto& m : s.milestones)
