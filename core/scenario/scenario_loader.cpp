@@ -6,6 +6,7 @@
 #include "scenario/scenario_node.hpp"
 #include "scenario/trajectory_readers.hpp"
 #include "trajectory/trajectory_error.hpp"
+#include "trajectory/trajectory_scan.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -123,6 +124,14 @@ Scenario load_scenario(const std::filesystem::path& file) {
         whole.kind = type;
         whole.where = trajectory.where();
         whole.duration_s = scenario.duration_s;
+        const std::size_t n = scenario.reference->joint_count();
+        std::vector<double> qd(n), qdd(n);
+        whole.end_q_rad.resize(n);
+        scenario.reference->evaluate(scenario.duration_s, whole.end_q_rad.data(), qd.data(), qdd.data());
+        for (const JointExtremes& e : scan_trajectory(*scenario.reference, 1000.0)) {
+            whole.peak_speed_rad_s.push_back(e.peak_speed_rad_s);
+            whole.peak_acceleration_rad_s2.push_back(e.peak_acceleration_rad_s2);
+        }
         scenario.segments.push_back(std::move(whole));
     }
 

@@ -5,6 +5,7 @@
 #include "scenario/path_tracking_error.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario_files.hpp"
+#include "sim/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,48 @@ TEST(CartesianPath, ATiltAndItsReverseLandOnTheSameBranch) {
     for (int j = 0; j < 6; ++j) EXPECT_NEAR(back[j], q0[j], 1e-4) << "joint " << j + 1;
     // And the tilt itself is a small move: no joint swings by more than 60°.
     for (int j = 0; j < 6; ++j) EXPECT_LT(std::abs(tilted[j] - q0[j]), 60.0 * 3.14159 / 180.0) << "joint " << j + 1;
+}
+
+// The reference joints (no simulation) put the hand on a figure-eight and on a via-point curve:
+// the IK knots and the joint splines between them.
+TEST(CartesianPath, FigureEightAndViaPointsAreFollowedByTheReference) {
+    const auto dir = test_output_dir("cartesian_path");
+    const auto file = write_file(dir / "curves.yaml", "name: curves\n" + jaco2_robot_section() + R"(trajectory:
+  type: waypoints
+  start: {position_m: [0.40, -0.30, 0.10], orientation_rpy_deg: [180, 0, 90]}
+  waypoints:
+    - name: eight
+      curve: {kind: figure_eight, center_m: [0.40, -0.30, 0.10], half_width_m: 0.08, half_height_m: 0.04}
+    - name: via
+      curve: {kind: through, points_m: [[0.45, -0.25, 0.12], [0.50, -0.30, 0.10], [0.45, -0.35, 0.08]]}
+)");
+    const Scenario s = load_scenario(file);
+    int paths = 0;
+    for (const ScenarioSegment& segment : s.segments) {
+        if (!segment.curve) continue;
+        ++paths;
+        EXPECT_EQ(segment.kind, paths == 1 ? "figure_eight" : "through");
+        std::vector<std::vector<double>> q;
+        std::vector<Point3> commanded;
+        double qk[6], qd[6], qdd[6];
+        for (int k = 0; k <= 400; ++k) {
+            const double t = segment.duration_s * k / 400.0;
+            segment.path->evaluate(t, qk, qd, qdd);
+            q.emplace_back(qk, qk + 6);
+            commanded.push_back(segment.curve->position_m(segment.path->time_law().evaluate(t).position));
+        }
+        const std::vector<Pose> hand = forward_kinematics_path(s.robot, q);
+        double worst_m = 0.0;
+        for (std::size_t i = 0; i < hand.size(); ++i)
+            worst_m = std::max(worst_m, std::hypot(hand[i].position_m[0] - commanded[i][0],
+                                                   hand[i].position_m[1] - commanded[i][1],
+                                                   hand[i].position_m[2] - commanded[i][2]));
+        std::printf("%s: reference hand within %.4f mm of the curve\n", segment.kind.c_str(), 1000.0 * worst_m);
+        EXPECT_LT(worst_m, 0.0005) << segment.kind;
+    }
+    EXPECT_EQ(paths, 2);
+    // The via-point curve starts where the figure-eight ended (its centre): no approach move.
+    for (const ScenarioSegment& segment : s.segments) EXPECT_NE(segment.name, "via_approach");
 }
 
 TEST(CartesianPath, CurveErrorsNameTheFileLineAndKey) {

@@ -46,6 +46,18 @@ TEST(SimulateCommand, SummaryTabulatesEveryScenarioAndJoint) {
     EXPECT_NE(result.output.find("| scenario | joint | peak speed (°/s)"), std::string::npos);
 }
 
+TEST(SimulateCommand, PlanPrintsEverySegmentWithoutSimulating) {
+    const auto dir = test::test_output_dir("simulate_cli_plan");
+    const auto result = run_cli("simulate --plan " + test::shipped_scenario("wiping_circle").string(), dir);
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    // The approach, the circle, the lift and the dwells, each with its place in the file.
+    for (const char* row : {"| 1 | start_dwell | dwell | ", "| 2 | wipe_approach | move | ", "| 3 | wipe | circle | ",
+                            "| 4 | lift_off | move | ", "wiping_circle.yaml:34: trajectory.waypoints[0] (wipe).curve"})
+        EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
+    EXPECT_NE(result.output.find("| wipe | circle | 1.0053 | 203 |"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("simulated"), std::string::npos) << result.output;  // no simulation
+}
+
 TEST(SimulateCommand, BadScenarioNamesFileLineAndKey) {
     const auto dir = test::test_output_dir("simulate_cli_bad");
     const auto bad = test::write_file(dir / "bad.yaml", "name: bad\n" + test::jaco2_robot_section() +
