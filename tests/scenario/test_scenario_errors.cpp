@@ -60,7 +60,7 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
         "unknown_key", kSinusoidHead + six_sinusoids("{amplitude_deg: 5, frequency_hz: 0.2}") + "sensors: {}\n");
     EXPECT_EQ(load_error(file), file.string() +
                                     ":16: sensors: unknown key (expected one of: name, description, robot, "
-                                    "simulation, payload, trajectory, sensor)");
+                                    "simulation, payload, trajectory, sensor, realism, allow_unrealistic)");
 }
 
 TEST(ScenarioErrors, UnknownKeyInAJointEntry) {
@@ -111,7 +111,8 @@ TEST(ScenarioErrors, MoveFasterThanTheSpeedLimit) {
     const std::string message = load_error(file);
     EXPECT_EQ(message.rfind(file.string() + ":11: trajectory.waypoints[0] (first).duration_s: a 0.5 s move is "
                                             "faster than the limits allow: joint 1 (j2n6s300_joint_1) would "
-                                            "peak at 92.67 °/s, above its limit of 36 °/s",
+                                            "peak at 92.67 °/s (limit 36 °/s) and 570.7 °/s² (limit 200 °/s², "
+                                            "acceleration_limit_deg_s2); it needs at least 1.29 s for all of them",
                             0),
               0u)
         << message;
