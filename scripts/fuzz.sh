@@ -4,9 +4,10 @@
 # the executions done, the time taken and the outcome. A crash, sanitizer report, leak or
 # timeout makes the script fail and leaves the reproducer in build/fuzz/findings/<target>/.
 #
-# Usage: scripts/fuzz.sh [-n RUNS] [-t MAX_SECONDS] [--build-only] [TARGET...]
+# Usage: scripts/fuzz.sh [-n RUNS] [-t MAX_SECONDS] [--build-only | --no-build] [TARGET...]
 #   -n RUNS         executions per target (default 100000)
 #   -t MAX_SECONDS  stop each target after this many seconds whatever RUNS (default: none)
+#   --no-build      run the targets as built (ctest builds once, then runs targets in parallel)
 #   TARGET          fuzz_plain_csv fuzz_rostopic_csv fuzz_matrix_yaml fuzz_sensor_yaml
 #                   fuzz_scenario_yaml fuzz_urdf (default: all)
 set -euo pipefail
@@ -14,13 +15,15 @@ cd "$(dirname "$0")/.."
 runs=100000
 max_time=0
 build_only=0
+no_build=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -n) runs="$2"; shift 2 ;;
     -t) max_time="$2"; shift 2 ;;
     --build-only) build_only=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --no-build) no_build=1; shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -32,32 +35,40 @@ cxx=$(command -v clang++-14 || command -v clang++)
 build="${ESTBENCH_FUZZ_BUILD:-build/fuzz}"  # ctest points it into its own build tree
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S fuzz -B "$build" -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" > /dev/null
+if [ "$no_build" -eq 0 ]; then
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S fuzz -B "$build" -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" > /dev/null
+  fi
+  cmake --build "$build" -j"$(nproc 2>/dev/null || echo 2)" --target "${targets[@]}" > "$build/build.log" 2>&1 ||
+    { tail -30 "$build/build.log"; exit 1; }
 fi
-cmake --build "$build" -j"$(nproc 2>/dev/null || echo 2)" --target "${targets[@]}" > "$build/build.log" 2>&1 ||
-  { tail -30 "$build/build.log"; exit 1; }
 [ "$build_only" -eq 1 ] && exit 0
 
 status=0
 for target in "${targets[@]}"; do
-  work="$build/work/$target"
-  findings="$build/findings/$target"
+  work="${ESTBENCH_FUZZ_WORK:-$build/work}/$target"  # ctest's smoke runs use their own
+  findings="${ESTBENCH_FUZZ_WORK:-$build}/findings/$target"
+  log="${ESTBENCH_FUZZ_WORK:-$build}/$target.log"
   rm -rf "$work"
   mkdir -p "$work" "$findings"
   cp -r "fuzz/corpus/$target/." "$work/"
   start=$(date +%s.%N)
-  args=(-runs="$runs" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1)
+  # A hang is an input taking 10 s; the scenario target's seeds solve inverse kinematics on the
+  # Simbody model (seconds under ASan on a loaded machine), so it gets 60 s.
+  timeout=10
+  [ "$target" = fuzz_scenario_yaml ] && timeout=60
+  args=(-runs="$runs" -timeout="$timeout" -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1)
   [ "$max_time" != 0 ] && args+=(-max_total_time="$max_time")
   if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-       "$build/$target" "${args[@]}" "$work" > "$build/$target.log" 2>&1; then
+       "$build/$target" "${args[@]}" "$work" > "$log" 2>&1; then
     outcome="0 crashes"
   else
-    outcome="FAILED (see $build/$target.log and $findings/)"
+    outcome="FAILED (see $log and $findings/)"
+    tail -n 40 "$log"
     status=1
   fi
   end=$(date +%s.%N)
-  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/$target.log" | grep -o '[0-9]*$' || echo "?")
-  printf '%-20s %12s executions in %8.1f s: %s\n' "$target" "$executions" "$(echo "$end - $start" | bc)" "$outcome"
+  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  printf '%-20s %12s executions in %8.1f s: %s\n' "$target" "$executions" "$(awk "BEGIN { print $end - $start }")" "$outcome"
 done
 exit $status
