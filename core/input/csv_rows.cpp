@@ -4,6 +4,8 @@
 
 #include <csv.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <system_error>
 
@@ -21,9 +23,41 @@ bool is_blank(const char* line) {
 }
 }  // namespace
 
+// The file's bytes, with a '\n' added after a last line that has none. fccp's LineReader reads
+// one byte past the data when the last line is unterminated (csv.h next_line: buffer[line_end]
+// before line_end != data_end); if that stale byte of its reused 48 MiB buffer happens to be a
+// '\n', it steps past the end of the data and the next call runs off the buffer (found by
+// fuzz_plain_csv, whose buffer is recycled). With every line terminated, the scan always stops
+// at a byte read from the file.
+class NewlineTerminatedFile : public io::ByteSourceBase {
+public:
+    explicit NewlineTerminatedFile(std::FILE* file) : file_(file) { std::setvbuf(file, nullptr, _IONBF, 0); }
+    ~NewlineTerminatedFile() override { std::fclose(file_); }
+    int read(char* buffer, int size) override {
+        auto n = static_cast<int>(std::fread(buffer, 1, static_cast<std::size_t>(size), file_));
+        if (n > 0) {
+            last_ = buffer[n - 1];
+            any_read_ = true;
+        }
+        // fread is short on a regular file only at its end (or an error: then the file ends here).
+        if (n < size && !terminated_ && any_read_ && last_ != '\n') {
+            buffer[n++] = '\n';
+            terminated_ = true;
+        }
+        return n;
+    }
+
+private:
+    std::FILE* file_;
+    char last_ = '\0';  // the last byte read, once any_read_
+    bool any_read_ = false;
+    bool terminated_ = false;
+};
+
 struct CsvRows::Reader {
     io::LineReader lines;
-    explicit Reader(const std::string& file) : lines(file) {}
+    Reader(const std::string& file, std::FILE* handle)
+        : lines(file, std::make_unique<NewlineTerminatedFile>(handle)) {}
 };
 
 CsvRows::CsvRows(const std::filesystem::path& file) : file_(file) {
@@ -32,11 +66,11 @@ CsvRows::CsvRows(const std::filesystem::path& file) : file_(file) {
         throw LogReadError(file, 0, 0, "", "no such file");
     if (std::filesystem::is_directory(file, error))
         throw LogReadError(file, 0, 0, "", "is a folder, expected a CSV file");
+    std::FILE* handle = std::fopen(file.c_str(), "rb");
+    if (handle == nullptr)
+        throw LogReadError(file, 0, 0, "", std::string("cannot be opened: ") + std::strerror(errno));
     try {
-        reader_ = std::make_unique<Reader>(file.string());
-    } catch (const io::error::can_not_open_file& e) {
-        throw LogReadError(file, 0, 0, "", std::string("cannot be opened: ") +
-                                               std::strerror(e.errno_value));
+        reader_ = std::make_unique<Reader>(file.string(), handle);  // owns handle from here
     } catch (const std::exception& e) {
         throw LogReadError(file, 0, 0, "", std::string("cannot be read: ") + e.what());
     }
