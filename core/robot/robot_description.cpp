@@ -52,11 +52,19 @@ JointDescription as_actuated(const UrdfJoint& joint, const ActuatorSpec& spec) {
 }
 
 // The joints from the root to `tip`, root first.
-std::vector<const UrdfJoint*> chain_to(const UrdfTree& tree, const std::string& tip) {
+// The joints from the root to `tip`. A chain longer than the tree has joints goes round a loop
+// (a joint whose parent link is one of its descendants: the walk would never end), an error.
+std::vector<const UrdfJoint*> chain_to(const std::filesystem::path& urdf_file, const UrdfTree& tree,
+                                       const std::string& tip) {
     std::vector<const UrdfJoint*> chain;
     for (const UrdfJoint* joint = tree.parent_joint_of(tip); joint;
-         joint = tree.parent_joint_of(joint->parent_link))
+         joint = tree.parent_joint_of(joint->parent_link)) {
+        if (chain.size() == tree.joints.size())
+            fail(urdf_file, joint->line,
+                 "the joints from '" + tip + "' towards the root go round a loop (joint '" + joint->name +
+                     "' with parent link '" + joint->parent_link + "' is reached again); a URDF is a tree");
         chain.push_back(joint);
+    }
     std::reverse(chain.begin(), chain.end());
     return chain;
 }
@@ -87,7 +95,7 @@ RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
     std::map<std::string, const ActuatorSpec*> specs;
     for (const ActuatorSpec& spec : side.joints) specs.emplace(spec.joint_name, &spec);
 
-    const std::vector<const UrdfJoint*> chain = chain_to(tree, side.end_effector_link);
+    const std::vector<const UrdfJoint*> chain = chain_to(urdf_file, tree, side.end_effector_link);
     std::vector<std::string> chain_names;
     for (const UrdfJoint* joint : chain) {
         chain_names.push_back(joint->name);

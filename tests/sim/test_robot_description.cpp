@@ -165,6 +165,15 @@ TEST(RobotDescription, MalformedUrdfNamesFileAndLine) {
                  {"robot.urdf", "upper"});
 }
 
+// Found by fuzz_urdf (a Jaco2 URDF with joint 3's parent changed to link 6): each link has one
+// parent and the root stays, so urdfdom accepts it, and the walk from the end effector to the
+// root went round the loop for ever. Here: shoulder hangs `upper` from `tip`, below it.
+TEST(RobotDescription, AJointLoopIsAnErrorNotAHang) {
+    expect_error(replace(two_link_urdf, "<parent link=\"base\"/><child link=\"upper\"/>",
+                         "<parent link=\"tip\"/><child link=\"upper\"/>"),
+                 two_link_side, {"robot.urdf:", "go round a loop", "a URDF is a tree"});
+}
+
 TEST(RobotDescription, MalformedSideFileNamesFileLineAndKey) {
     expect_error(two_link_urdf, replace(two_link_side, "    coulomb_smoothing_rad_s: 0.02\n", "    stiction_nm: 0.02\n"),
                  {"robot.yaml:10:", "unknown key 'joints.elbow.stiction_nm'"});
