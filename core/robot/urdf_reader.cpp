@@ -195,6 +195,20 @@ UrdfTree read_urdf_tree(const std::filesystem::path& path) {
                      (handler.messages.empty() ? std::string("urdfdom rejected it") : handler.messages));
     }
 
+    // A URDF whose joints form a loop (each link one parent, the root outside the loop: urdfdom
+    // accepts it) leaves a ring of shared_ptrs among the links' children that never frees
+    // (LeakSanitizer, fuzz_urdf). The loop is refused later (robot_description.cpp); clearing the
+    // child lists when this function ends, whichever way, breaks any ring.
+    struct BreakChildRings {
+        const urdf::ModelInterfaceSharedPtr& model;
+        ~BreakChildRings() {
+            for (const auto& [name, link] : model->links_) {
+                link->child_links.clear();
+                link->child_joints.clear();
+            }
+        }
+    } break_child_rings{model};
+
     UrdfTree tree;
     tree.path = path;
     tree.robot_name = model->getName();
