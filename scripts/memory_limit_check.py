@@ -146,6 +146,8 @@ def main():
     parser.add_argument("--check-available", action="store_true",
                         help="with --check, also fail when MemAvailable fell below the floor (quiet machine only)")
     args = parser.parse_args()
+    args.estbench = os.path.abspath(args.estbench)  # the commands run in a scratch folder
+    args.plugin_dir = os.path.abspath(args.plugin_dir)
     source_dir = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     scenario = os.path.join(source_dir, "tests", "fixtures", "matrix", "short_toy.yaml")
     limit = str(args.limit_mib)
