@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""Prints the README's result tables from a run folder that `scripts/main.sh` wrote.
+
+    python3 scripts/readme_figures.py results/default
+
+Every figure the README quotes from the default run comes from here (or from the CSV files it
+reads), so the README can be checked against the committed results: the class winners per
+rate and sensor, the headline cell, the Kalman family by order, robustness, the smoothers'
+ratios and the still-period (false motion at rest) table.
+"""
+import csv
+import math
+import statistics
+import sys
+from pathlib import Path
+
+CAUSAL_FAMILY = ["kalman_cv", "kalman", "kalman_cj", "kalman_adaptive"]
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return [row for row in csv.DictReader(line for line in f if not line.startswith("#"))]
+
+
+def num(text):
+    return float(text) if text not in ("", None) else math.nan
+
+
+def g(value, digits=3):
+    return f"{value:.{digits}g}" if math.isfinite(value) else "—"
+
+
+def params_text(row):
+    """The tuned knobs only: the parameters named in the row's search space, 3 digits."""
+    searched = [part.split("=")[0].strip() for part in row.get("search_space", "").split(";")
+                if "=" in part and "[" in part]
+    values = dict(part.split("=", 1) for part in row["params"].split(";") if "=" in part)
+    shown = []
+    for name in searched:
+        if name in values:
+            try:
+                shown.append(f"{name} = {float(values[name]):.3g}")
+            except ValueError:
+                shown.append(f"{name} = {values[name]}")
+    return ", ".join(shown) or "—"
+
+
+def tuned_rows(folder):
+    return read(folder / "tuned_leaderboard.csv")
+
+
+def cell_rows(rows, scenario, rate, sensor, protocol, causal):
+    return sorted((r for r in rows if r["scenario"] == scenario and r["rate_hz"] == rate
+                   and r["sensor"] == sensor and r["protocol"] == protocol
+                   and r["causal"] == causal), key=lambda r: num(r["vel_rmse_mean"]))
+
+
+def winner_text(rows):
+    if not rows:
+        return "—"
+    best = rows[0]
+    text = f"{best['estimator']} {g(num(best['vel_rmse_mean']))} ± {g(num(best['vel_rmse_ci95']), 2)}"
+    if len(rows) > 1:
+        second = rows[1]
+        low_best = num(best["vel_rmse_mean"]) + num(best["vel_rmse_ci95"])
+        high_second = num(second["vel_rmse_mean"]) - num(second["vel_rmse_ci95"])
+        if high_second <= low_best:
+            text += f" (CI overlaps {second['estimator']} {g(num(second['vel_rmse_mean']))})"
+    return text
+
+
+def winners(rows, scenarios, rates, sensors):
+    print("### Winners (tuned_all, held-out velocity RMSE, rad/s)\n")
+    print("| sensor | rate (Hz) | " + " | ".join(scenarios) + " | best smoother (pick_and_place) |")
+    print("|---|---:|" + "---|" * (len(scenarios) + 1))
+    for sensor in sensors:
+        for rate in rates:
+            cells = [winner_text(cell_rows(rows, s, rate, sensor, "tuned_all", "1")) for s in scenarios]
+            smoother = cell_rows(rows, "pick_and_place", rate, sensor, "tuned_all", "0")
+            smoother_text = (f"{smoother[0]['estimator']} {g(num(smoother[0]['vel_rmse_mean']))} ± "
+                             f"{g(num(smoother[0]['vel_rmse_ci95']), 2)}") if smoother else "—"
+            print(f"| {sensor} | {rate} | " + " | ".join(cells) + f" | {smoother_text} |")
+    print()
+
+
+def smoother_ratios(rows, scenarios, rates, sensors):
+    print("### Best smoother against the best causal estimator (ratio of held-out RMSE)\n")
+    for sensor in sensors:
+        ratios = []
+        for s in scenarios:
+            for rate in rates:
+                causal = cell_rows(rows, s, rate, sensor, "tuned_all", "1")
+                smooth = cell_rows(rows, s, rate, sensor, "tuned_all", "0")
+                if causal and smooth:
+                    ratios.append(num(causal[0]["vel_rmse_mean"]) / num(smooth[0]["vel_rmse_mean"]))
+        if ratios:
+            print(f"- {sensor}: {min(ratios):.2g}–{max(ratios):.2g}× over {len(ratios)} cells")
+    print()
+
+
+def headline(rows, scenario, rate, sensor):
+    print(f"### Headline cell: {scenario}, {rate} Hz, {sensor} (tuned_all)\n")
+    loso = {r["estimator"]: r for r in rows if r["scenario"] == scenario and r["rate_hz"] == rate
+            and r["sensor"] == sensor and r["protocol"] == "loso"}
+    print("| estimator | class | tuned setting | vel RMSE (rad/s) | acc RMSE (rad/s²) | vel delay (s) "
+          "| vel RMSE, params from the other motions | ns |")
+    print("|---|---|---|---:|---:|---:|---:|---:|")
+    for causal, label in (("1", "causal"), ("0", "non-causal")):
+        for r in cell_rows(rows, scenario, rate, sensor, "tuned_all", causal):
+            other = loso.get(r["estimator"])
+            loso_text = f"{num(other['vel_rmse_mean']):.4f}" if other else "—"
+            print(f"| {r['estimator']} | {label} | {params_text(r)} | {num(r['vel_rmse_mean']):.4f} ± "
+                  f"{num(r['vel_rmse_ci95']):.4f} | {g(num(r['acc_rmse_mean']))} | "
+                  f"{num(r['vel_delay_s_mean']):.3f} | {loso_text} | "
+                  f"{num(r['ns_per_sample_median']):.0f} |")
+    print()
+
+
+def kalman_orders(rows, folder):
+    print("### The Kalman family by order (tuned_all, held-out velocity RMSE, rad/s)\n")
+    sweep = read(folder / "leaderboard.csv")
+    print("| sensor | rate | scenario | " + " | ".join(CAUSAL_FAMILY) + " | kalman q=0.01 (sweep) |")
+    print("|---|---:|---|" + "---:|" * (len(CAUSAL_FAMILY) + 1))
+    for sensor in ("jaco2_encoder", "paper_uniform"):
+        for rate in ("50", "1000"):
+            for scenario in ("pick_and_place", "periodic_toy"):
+                values = {}
+                for r in cell_rows(rows, scenario, rate, sensor, "tuned_all", "1"):
+                    values[r["estimator"]] = num(r["vel_rmse_mean"])
+                fixed = [e for e in CAUSAL_FAMILY[:3] if e in values]
+                best = min(fixed, key=lambda e: values[e]) if fixed else None
+                cells = [(f"**{g(values[e])}**" if e == best else g(values[e])) if e in values else "—"
+                         for e in CAUSAL_FAMILY]
+                paper = [r for r in sweep if r["scenario"] == scenario and r["rate_hz"] == rate
+                         and r["sensor"] == sensor and r["estimator"] == "kalman"
+                         and r["params"].startswith("q=0.01;")]
+                paper_text = g(num(paper[0]["vel_rmse_mean"])) if paper else "—"
+                print(f"| {sensor} | {rate} | {scenario} | " + " | ".join(cells) + f" | {paper_text} |")
+    print()
+
+
+def robustness(folder):
+    print("### Robustness: loss of leave-one-scenario-out against self-tuning, per estimator\n")
+    rows = read(folder / "robustness.csv")
+    by_estimator = {}
+    for r in rows:
+        by_estimator.setdefault(r["estimator"], []).append(num(r["loso_loss"]))
+    for estimator, losses in sorted(by_estimator.items(), key=lambda kv: statistics.median(kv[1])):
+        losses = [x for x in losses if math.isfinite(x)]
+        if losses:
+            print(f"- {estimator}: median {100 * statistics.median(losses):.1f} %, "
+                  f"worst {100 * max(losses):.1f} % ({len(losses)} cells)")
+    print()
+
+
+def still_periods(folder, scenario, sensor):
+    """Sweep rows with rest: each estimator's best configuration by vel_rest_rmse."""
+    print(f"### At rest: {scenario}, {sensor} (sweep; the configuration with the least "
+          "false motion RMS per estimator)\n")
+    sweep = read(folder / "leaderboard.csv")
+    rates = sorted({r["rate_hz"] for r in sweep}, key=float)
+    print("| estimator | " + " | ".join(f"{rate} Hz: rest RMS / max (rad/s)" for rate in rates) + " |")
+    print("|---|" + "---:|" * len(rates))
+    estimators = sorted({r["estimator"] for r in sweep if r["causal"] in ("1", "true")})
+    for estimator in estimators:
+        cells = []
+        for rate in rates:
+            candidates = [r for r in sweep if r["scenario"] == scenario and r["sensor"] == sensor
+                          and r["rate_hz"] == rate and r["estimator"] == estimator
+                          and math.isfinite(num(r.get("vel_rest_rmse_mean")))]
+            if not candidates:
+                cells.append("—")
+                continue
+            best = min(candidates, key=lambda r: num(r["vel_rest_rmse_mean"]))
+            cells.append(f"{g(num(best['vel_rest_rmse_mean']), 2)} / {g(num(best['vel_rest_max_abs_max']), 2)}")
+        print(f"| {estimator} | " + " | ".join(cells) + " |")
+    print()
+
+
+def sweep_row(sweep, estimator, params_prefix, scenario, rate, sensor):
+    for r in sweep:
+        if (r["estimator"] == estimator and r["params"].startswith(params_prefix)
+                and r["scenario"] == scenario and r["rate_hz"] == rate and r["sensor"] == sensor):
+            return r
+    return None
+
+
+def claims(folder):
+    """The figures of the README's "The paper's claims, answered" (sweep rows)."""
+    print("### The paper's claims (leaderboard.csv)\n")
+    sweep = read(folder / "leaderboard.csv")
+    kf = lambda q: f"q={q};"
+    best0, best1 = "band=0;window_max=16;acceleration_band=0;window_max_s=0;band_test=0", \
+        "band=0;window_max=16;acceleration_band=0;window_max_s=0;band_test=1"
+    end16 = "band=0;window_max=16;acceleration_band=0;window_max_s=0;"
+    end20ms = "band=0;window_max=16;acceleration_band=0;window_max_s=0.02"
+    for label, estimator, prefix in (("KF q=0.01", "kalman", kf("0.01")), ("best-fit band 0", "foaw_bestfit", best0),
+                                     ("best-fit band 1", "foaw_bestfit", best1),
+                                     ("end-fit cap 16", "foaw_endfit", end16),
+                                     ("end-fit 20 ms", "foaw_endfit", end20ms),
+                                     ("finite difference", "finite_difference", "")):
+        for scenario in ("periodic_toy", "pick_and_place"):
+            line = []
+            for rate in ("50", "100", "500", "1000", "10000"):
+                r = sweep_row(sweep, estimator, prefix, scenario, rate, "paper_uniform")
+                if r:
+                    line.append(f"{rate} Hz vel {g(num(r['vel_rmse_mean']))} ± {g(num(r['vel_rmse_ci95']), 2)}"
+                                f" acc {g(num(r['acc_rmse_mean']))}")
+            print(f"- {label}, {scenario}, paper: " + "; ".join(line))
+    print()
+    for q in ("1e-04", "0.001", "0.01", "0.1", "1", "10", "100"):
+        r = sweep_row(sweep, "kalman", kf(q), "periodic_toy", "50", "paper_uniform")
+        if r:
+            print(f"- periodic_toy 50 Hz KF q={q}: delay {g(num(r['vel_delay_s_mean']), 2)} s, jitter "
+                  f"{g(num(r['vel_jitter_mean']))}, within 3 sigma {g(num(r['vel_within_3sigma_mean']), 2)}")
+    print()
+    for estimator, prefix in (("kalman", ""), ("foaw_endfit", ""), ("foaw_bestfit", "")):
+        costs = [num(r["ns_per_sample_median"]) for r in sweep
+                 if r["estimator"] == estimator and r["sensor"] == "paper_uniform"]
+        if costs:
+            print(f"- CPU {estimator} (paper sensor, all rates and configurations): "
+                  f"{min(costs):.0f}–{max(costs):.0f} ns per joint-sample")
+    for rate in ("50", "100", "500", "1000", "10000"):
+        r = sweep_row(sweep, "finite_difference", "", "pick_and_place", rate, "jaco2_encoder")
+        if r:
+            print(f"- encoder, pick_and_place, {rate} Hz: finite difference vel {g(num(r['vel_rmse_mean']), 2)}")
+    print()
+
+
+def main():
+    folder = Path(sys.argv[1] if len(sys.argv) > 1 else "results/default")
+    rows = tuned_rows(folder)
+    scenarios = sorted({r["scenario"] for r in rows},
+                       key=lambda s: ["pick_and_place", "periodic_toy", "chirp"].index(s)
+                       if s in ("pick_and_place", "periodic_toy", "chirp") else 9)
+    rates = sorted({r["rate_hz"] for r in rows}, key=float)
+    sensors = sorted({r["sensor"] for r in rows}, reverse=True)
+    winners(rows, scenarios, rates, sensors)
+    smoother_ratios(rows, scenarios, rates, sensors)
+    headline(rows, "pick_and_place", "50", "paper_uniform")
+    kalman_orders(rows, folder)
+    robustness(folder)
+    claims(folder)
+    for scenario in ("handover", "pick_and_place"):
+        if any(r["scenario"] == scenario for r in rows):
+            still_periods(folder, scenario, "paper_uniform")
+            still_periods(folder, scenario, "jaco2_encoder")
+
+
+if __name__ == "__main__":
+    main()
