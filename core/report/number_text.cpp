@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace estbench {
 
@@ -18,6 +19,12 @@ void append_number(std::string& out, double value) {
 std::string number_text(double value) {
     std::string text;
     append_number(text, value);
+    return text;
+}
+
+std::string printf_text(const char* pattern, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, pattern, value);
     return text;
 }
 

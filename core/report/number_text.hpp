@@ -10,4 +10,10 @@ namespace estbench {
 void append_number(std::string& out, double value);
 std::string number_text(double value);
 
+// A number for people (tables, plans): `pattern` is one printf conversion of a double, e.g.
+// "%.1f"; not for files that must read back exactly.
+std::string printf_text(const char* pattern, double value);
+
+inline constexpr double kDegreesPerRadian = 57.29577951308232;
+
 }  // namespace estbench

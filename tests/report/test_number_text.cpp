@@ -42,5 +42,11 @@ TEST(NumberText, RoundTripsEveryDouble) {
         EXPECT_EQ(std::strtod(number_text(value).c_str(), nullptr), value);
 }
 
+TEST(NumberText, PrintfTextFormatsOneNumberForPeople) {
+    EXPECT_EQ(printf_text("%.1f", 2.25), "2.2");  // round half to even, as printf does
+    EXPECT_EQ(printf_text("%.0f %%", 37.6), "38 %");
+    EXPECT_EQ(printf_text("%.2f", 180.0 / kDegreesPerRadian * kDegreesPerRadian), "180.00");
+}
+
 }  // namespace
 }  // namespace estbench

@@ -22,16 +22,20 @@ struct CliResult {
 };
 
 // Runs `estbench <arguments>` (arguments already shell-quoted where needed).
-inline CliResult run_cli(const std::string& arguments) {
+// Runs a shell script with /bin/sh; stdout and stderr together.
+inline CliResult run_shell(const std::string& script) {
     CliResult result;
-    const std::string command = std::string("'") + ESTBENCH_CLI + "' " + arguments + " 2>&1";
-    std::FILE* pipe = ::popen(command.c_str(), "r");
+    std::FILE* pipe = ::popen(("(" + script + ") 2>&1").c_str(), "r");
     if (pipe == nullptr) return result;
     char buffer[4096];
     while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
     const int status = ::pclose(pipe);
     result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+}
+
+inline CliResult run_cli(const std::string& arguments) {
+    return run_shell(std::string("'") + ESTBENCH_CLI + "' " + arguments);
 }
 
 inline std::string shell_quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }

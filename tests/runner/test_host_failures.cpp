@@ -22,17 +22,6 @@ namespace fs = std::filesystem;
 
 constexpr int kHostFailureExit = 4;
 
-// Runs a shell script with /bin/sh; stdout and stderr together.
-CliResult run_shell(const std::string& script) {
-    CliResult result;
-    std::FILE* pipe = ::popen(("(" + script + ") 2>&1").c_str(), "r");
-    if (pipe == nullptr) return result;
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
-    const int status = ::pclose(pipe);
-    result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-}
 
 std::string cli() { return shell_quoted(fs::path(ESTBENCH_CLI)); }
 
