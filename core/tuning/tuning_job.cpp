@@ -67,7 +67,10 @@ std::vector<HeldOutRun> held_out_runs(const TuningContext& context, const Tuning
                 run.cell = s;  // the scenario index, for the worker
                 run.run_id = run_id({run.estimator, run.plugin_version, info.sha256, run.params, scenario.name,
                                      scenario.content_hash, matrix.truth_rate_hz, rate, sensor_text,
-                                     seed, matrix.scoring});
+                                     seed, matrix.scoring,
+                                     // Tuning runs are never resumed or kept: no limits or
+                                     // keep window in their ids.
+                                     /*limits=*/"", /*keep=*/""});
                 if (auto it = by_id.find(run.run_id); it != by_id.end()) {
                     runs[it->second].objectives.push_back(objective.name);
                     continue;
