@@ -74,30 +74,6 @@ std::vector<SensorModel> read_sensors(const YamlPlace& map) {
     return sensors;
 }
 
-std::vector<std::uint64_t> read_seeds(const YamlPlace& place) {
-    std::vector<std::uint64_t> seeds;
-    if (place.node().IsMap()) {
-        place.require_mapping({"count", "first"});
-        const std::uint64_t count = place.required("count").as_unsigned();
-        const YamlPlace first_place = place.child("first");
-        const std::uint64_t first = first_place.present() ? first_place.as_unsigned() : 1;
-        if (count == 0) place.child("count").fail("expected at least one seed");
-        if (count > 100000) place.child("count").fail("expected at most 100000 seeds");
-        for (std::uint64_t k = 0; k < count; ++k) seeds.push_back(first + k);
-        return seeds;
-    }
-    if (!place.node().IsSequence() || place.node().size() == 0)
-        place.fail("expected a list of seeds or a mapping {count: N, first: S}");
-    for (std::size_t i = 0; i < place.node().size(); ++i) {
-        const YamlPlace item = place.element(i);
-        const std::uint64_t seed = item.as_unsigned();
-        if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
-            item.fail("seed listed twice");
-        seeds.push_back(seed);
-    }
-    return seeds;
-}
-
 std::vector<EstimatorSweep> read_estimators(const YamlPlace& list) {
     list.require_sequence();
     if (list.node().size() == 0) list.fail("expected at least one estimator configuration");
@@ -235,7 +211,7 @@ Matrix load_matrix(const std::filesystem::path& file) {
     const YamlPlace rates_place = top.required("rates_hz");
     matrix.rates_hz = read_rates(rates_place);
     matrix.sensors = read_sensors(top.required("sensors"));
-    matrix.seeds = read_seeds(top.required("seeds"));
+    matrix.seeds = read_seed_list(top.required("seeds"));
     matrix.estimators = read_estimators(top.required("estimators"));
     if (auto p = top.child("truth_rate_hz"); p.present()) matrix.truth_rate_hz = p.as_positive_number();
     matrix.scoring = read_scoring(top.child("scoring"));

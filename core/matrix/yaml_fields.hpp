@@ -46,4 +46,8 @@ public:
     }
 };
 
+// Seeds as a list [1, 5, 9] (no repeats) or a mapping {count: N, first: S} (S, S+1, ...;
+// first defaults to 1; 1 to 100000 seeds): the matrix's `seeds` and the tuning's seed keys.
+std::vector<std::uint64_t> read_seed_list(const YamlPlace& place);
+
 }  // namespace estbench
