@@ -6,6 +6,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -48,6 +49,70 @@ struct ElementLines {
     std::map<std::string, int> links, joints;
 };
 
+const char* link_attribute(const TiXmlElement& joint, const char* child_element) {
+    const TiXmlElement* element = joint.FirstChildElement(child_element);
+    return element ? element->Attribute("link") : nullptr;
+}
+
+// Joints whose parent -> child links form a loop are refused here, before urdfdom sees them:
+// urdfdom links every child to its parent with shared_ptrs before it checks the tree, so a loop
+// is a ring that never frees, whether it then accepts the model or rejects it (LeakSanitizer,
+// fuzz_urdf). Depth-first search from the links in name order, their joints in document order.
+void refuse_joint_loops(const std::filesystem::path& path, const TiXmlElement& robot) {
+    struct Edge {
+        std::string joint, child;
+        int line;
+    };
+    std::map<std::string, std::vector<Edge>> children_of;  // parent link -> its joints
+    for (const TiXmlElement* e = robot.FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+        const char* name = e->Attribute("name");
+        const char* parent = link_attribute(*e, "parent");
+        const char* child = link_attribute(*e, "child");
+        if (name && parent && child) children_of[parent].push_back({name, child, e->Row()});
+    }
+    enum class Mark { unseen, on_path, done };
+    std::map<std::string, Mark> mark;
+    struct Step {
+        std::string link;
+        std::size_t next_edge;
+    };
+    std::vector<Step> stack;  // the current path from a start link; iterative, a chain may be long
+    const std::vector<Edge> no_edges;
+    const auto edges_of = [&](const std::string& link) -> const std::vector<Edge>& {
+        const auto found = children_of.find(link);
+        return found == children_of.end() ? no_edges : found->second;
+    };
+    for (const auto& [first, first_edges] : children_of) {
+        if (mark[first] != Mark::unseen) continue;
+        mark[first] = Mark::on_path;
+        stack.push_back({first, 0});
+        while (!stack.empty()) {
+            Step& step = stack.back();
+            const std::vector<Edge>& edges = edges_of(step.link);
+            if (step.next_edge == edges.size()) {
+                mark[step.link] = Mark::done;
+                stack.pop_back();
+                continue;
+            }
+            const Edge& edge = edges[step.next_edge++];
+            Mark& child = mark[edge.child];
+            if (child == Mark::on_path) {
+                std::string loop;
+                auto on_loop = std::find_if(stack.begin(), stack.end(), [&](const Step& s) { return s.link == edge.child; });
+                for (; on_loop != stack.end(); ++on_loop) loop += "'" + on_loop->link + "' -> ";
+                fail(path, edge.line,
+                     "the joints go round a loop: joint '" + edge.joint + "' makes link '" + edge.child +
+                         "' a child of its own descendant (links " + loop + "'" + edge.child +
+                         "'); a URDF is a tree");
+            }
+            if (child == Mark::unseen) {
+                child = Mark::on_path;
+                stack.push_back({edge.child, 0});
+            }
+        }
+    }
+}
+
 ElementLines scan_lines(const std::filesystem::path& path, const std::string& xml) {
     TiXmlDocument document;
     document.Parse(xml.c_str());
@@ -55,6 +120,7 @@ ElementLines scan_lines(const std::filesystem::path& path, const std::string& xm
         fail(path, document.ErrorRow(), std::string("not well-formed XML: ") + document.ErrorDesc());
     const TiXmlElement* robot = document.FirstChildElement("robot");
     if (!robot) fail(path, 0, "no <robot> element");
+    refuse_joint_loops(path, *robot);
     ElementLines lines;
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const char* name = e->Attribute("name");
@@ -195,10 +261,8 @@ UrdfTree read_urdf_tree(const std::filesystem::path& path) {
                      (handler.messages.empty() ? std::string("urdfdom rejected it") : handler.messages));
     }
 
-    // A URDF whose joints form a loop (each link one parent, the root outside the loop: urdfdom
-    // accepts it) leaves a ring of shared_ptrs among the links' children that never frees
-    // (LeakSanitizer, fuzz_urdf). The loop is refused later (robot_description.cpp); clearing the
-    // child lists when this function ends, whichever way, breaks any ring.
+    // Loops were refused above; should urdfdom still link a ring of shared_ptrs among the links'
+    // children, clearing the child lists when this function ends, whichever way, breaks it.
     struct BreakChildRings {
         const urdf::ModelInterfaceSharedPtr& model;
         ~BreakChildRings() {

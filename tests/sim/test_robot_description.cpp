@@ -167,11 +167,25 @@ TEST(RobotDescription, MalformedUrdfNamesFileAndLine) {
 
 // Found by fuzz_urdf (a Jaco2 URDF with joint 3's parent changed to link 6): each link has one
 // parent and the root stays, so urdfdom accepts it, and the walk from the end effector to the
-// root went round the loop for ever. Here: shoulder hangs `upper` from `tip`, below it.
+// root went round the loop for ever. Here: shoulder hangs `upper` from `tip`, below it. The loop is
+// refused from the XML, before urdfdom, on the line of the joint that closes it (the search
+// takes links in name order, so here that is elbow).
 TEST(RobotDescription, AJointLoopIsAnErrorNotAHang) {
     expect_error(replace(two_link_urdf, "<parent link=\"base\"/><child link=\"upper\"/>",
                          "<parent link=\"tip\"/><child link=\"upper\"/>"),
-                 two_link_side, {"robot.urdf:", "go round a loop", "a URDF is a tree"});
+                 two_link_side,
+                 {"robot.urdf:17:", "go round a loop", "joint 'elbow' makes link 'lower' a child of its own descendant",
+                  "(links 'lower' -> 'tip' -> 'upper' -> 'lower')", "a URDF is a tree"});
+}
+
+TEST(RobotDescription, AJointLoopUrdfdomWouldRejectIsRefusedBeforeIt) {
+    // Loops urdfdom rejects (here no root: every link has a parent) leaked its half-built model
+    // (fuzz_urdf, LeakSanitizer); the message must be ours, from before urdfdom was called.
+    std::string urdf = replace(two_link_urdf, "<link name=\"base\"/>\n", "");
+    urdf = replace(urdf, "<parent link=\"base\"/><child link=\"upper\"/>", "<parent link=\"lower\"/><child link=\"upper\"/>");
+    expect_error(urdf, two_link_side, {"robot.urdf:16:", "go round a loop", "(links 'lower' -> 'upper' -> 'lower')"});
+    expect_error(replace(two_link_urdf, "<parent link=\"lower\"/><child link=\"tip\"/>", "<parent link=\"tip\"/><child link=\"tip\"/>"),
+                 two_link_side, {"robot.urdf:26:", "joint 'tool' makes link 'tip' a child of its own descendant", "'tip' -> 'tip'"});
 }
 
 TEST(RobotDescription, MalformedSideFileNamesFileLineAndKey) {
