@@ -8,6 +8,7 @@ add_library(estbench_scenario STATIC
   motion_builder.cpp
   cartesian_path_reader.cpp
   limit_messages.cpp
+  number_text.cpp
   realism_guards.cpp
   path_tracking_error.cpp
   oscillation_trajectory_reader.cpp

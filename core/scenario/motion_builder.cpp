@@ -1,5 +1,6 @@
 #include "scenario/motion_builder.hpp"
 
+#include "scenario/number_text.hpp"
 #include "trajectory/chained_trajectory.hpp"
 
 #include <algorithm>
@@ -7,11 +8,22 @@
 
 namespace estbench {
 
+namespace {
+
+void check_total_duration(const std::string& where, double end_s) {
+    if (!(end_s <= max_scenario_duration_s))
+        throw ScenarioError(where + ": the motion would last " + format_number(end_s) + " s up to here; a scenario " +
+                            "lasts at most " + format_number(max_scenario_duration_s) + " s");
+}
+
+}  // namespace
+
 MotionBuilder::MotionBuilder(std::vector<double> start_q_rad)
     : start_q_rad_(start_q_rad), current_q_rad_(std::move(start_q_rad)) {}
 
 void MotionBuilder::add_move(const std::string& name, const std::string& kind, const std::string& where,
                              const std::vector<double>& target_q_rad, double duration_s) {
+    check_total_duration(where, time_s_ + duration_s);
     if (pieces_.empty() || pieces_.back().path) pieces_.push_back({{}, nullptr, current_q_rad_});
     pieces_.back().moves.push_back({target_q_rad, duration_s});
     ScenarioSegment segment;
@@ -27,6 +39,7 @@ void MotionBuilder::add_move(const std::string& name, const std::string& kind, c
 }
 
 void MotionBuilder::add_path(ScenarioSegment segment, std::shared_ptr<const JointPathTrajectory> path) {
+    check_total_duration(segment.where, time_s_ + path->duration_s());
     pieces_.push_back({{}, path, current_q_rad_});
     segment.start_s = time_s_;
     segment.duration_s = path->duration_s();

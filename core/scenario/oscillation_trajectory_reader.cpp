@@ -1,6 +1,7 @@
 // trajectory: {type: sinusoids | chirp, ...} -> an OscillationTrajectory, checked against the
 // joint ranges and speed limits by a dense scan (the ramps have no simple closed-form peak).
 #include "scenario/joint_targets.hpp"
+#include "scenario/number_text.hpp"
 #include "scenario/scenario_angles.hpp"
 #include "scenario/trajectory_readers.hpp"
 #include "trajectory/oscillation_trajectory.hpp"
@@ -14,12 +15,6 @@ namespace estbench {
 
 namespace {
 
-std::string format_number(double value, int precision = 4) {
-    std::ostringstream text;
-    text.precision(precision);
-    text << value;
-    return text.str();
-}
 
 }  // namespace
 
@@ -32,7 +27,11 @@ TrajectoryReading read_oscillation_trajectory(const ScenarioNode& trajectory,
     else
         trajectory.require_mapping({"type", "duration_s", "ramp_in_s", "ramp_out_s", "centre", "joints"});
 
-    const double duration_s = trajectory.required("duration_s").as_positive_number();
+    const ScenarioNode duration = trajectory.required("duration_s");
+    const double duration_s = duration.as_positive_number();
+    if (duration_s > max_scenario_duration_s)
+        duration.fail("expected at most " + format_number(max_scenario_duration_s) +
+                      " s (the longest motion a scenario may describe)");
     double ramp_in_s = 1.0;
     if (const ScenarioNode r = trajectory.child("ramp_in_s"); r.present()) ramp_in_s = r.as_non_negative_number();
     double ramp_out_s = ramp_in_s;

@@ -28,6 +28,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The longest motion a scenario may describe (s). Its truth at 10 kHz is 10,000 rows per second
+// (600 s: 6 million rows, ~1.7 GiB in memory), and loading samples it at 1 kHz; longer files are
+// refused rather than left to exhaust memory or time (found by fuzz_scenario_yaml).
+inline constexpr double max_scenario_duration_s = 600.0;
+
 // The `simulation:` section.
 struct ScenarioSimulationSettings {
     double accuracy = 1e-8;  // relative accuracy of Simbody's error-controlled integrator

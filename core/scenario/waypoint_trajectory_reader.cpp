@@ -4,6 +4,7 @@
 #include "scenario/joint_targets.hpp"
 #include "scenario/limit_messages.hpp"
 #include "scenario/motion_builder.hpp"
+#include "scenario/number_text.hpp"
 #include "scenario/realism_guards.hpp"
 #include "scenario/scenario_angles.hpp"
 #include "scenario/trajectory_readers.hpp"
@@ -17,12 +18,6 @@ namespace estbench {
 
 namespace {
 
-std::string format_number(double value, int precision = 4) {
-    std::ostringstream text;
-    text.precision(precision);
-    text << value;
-    return text.str();
-}
 
 std::vector<double> speed_limits_rad_s(const RobotDescription& robot) {
     std::vector<double> limits;

@@ -162,6 +162,23 @@ TEST(ScenarioErrors, GraspNeedsAPayloadAndReleaseNeedsAGrasp) {
                                         "holds nothing");
 }
 
+// Found by fuzz_scenario_yaml: a mutated duration of hours made loading alone take minutes (the
+// reference is sampled at 1 kHz) and its truth would not fit in memory. At most 600 s.
+TEST(ScenarioErrors, AMotionLongerThanTenMinutesIsRefused) {
+    const auto long_dwell = scenario_file("long_dwell", kWaypointHead + "      named: home\n"
+                                                                        "      duration_s: 400\n"
+                                                                        "      dwell_s: 250\n");
+    EXPECT_EQ(load_error(long_dwell), long_dwell.string() +
+                                          ":12: trajectory.waypoints[0] (first).dwell_s: the motion would last 650 s "
+                                          "up to here; a scenario lasts at most 600 s");
+    std::string head = kSinusoidHead;
+    head.replace(head.find("duration_s: 4"), 13, "duration_s: 601");
+    const auto long_sine = scenario_file("long_sine", head + six_sinusoids("{amplitude_deg: 5, frequency_hz: 0.2}"));
+    EXPECT_EQ(load_error(long_sine), long_sine.string() +
+                                         ":7: trajectory.duration_s: expected at most 600 s (the longest motion a "
+                                         "scenario may describe)");
+}
+
 TEST(ScenarioErrors, RobotFileThatDoesNotExist) {
     const auto file = write_file(test_output_dir("errors") / "no_robot.yaml",
                                  "name: no_robot\nrobot:\n  urdf: nowhere.urdf\n  side_file: nowhere.yaml\n");
