@@ -40,7 +40,8 @@ file(GLOB scenario_sources ${core}/scenario/*.cpp)
 list(FILTER scenario_sources EXCLUDE REGEX "simulate_scenario\\.cpp$")  # Simbody: not a reader
 # Cartesian scenario targets go through forward and inverse kinematics on the Simbody model:
 # these files, C++17 and -UNDEBUG like core/sim (see core/sim/CMakeLists.txt).
-set(kinematics_sources ${core}/sim/kinematics.cpp ${core}/sim/arm_model.cpp ${core}/sim/arm_forces.cpp)
+set(kinematics_sources ${core}/sim/kinematics.cpp ${core}/sim/arm_model.cpp ${core}/sim/arm_forces.cpp
+  ${core}/sim/chain_dynamics.cpp)
 set(matrix_sources ${core}/matrix/yaml_fields.cpp ${core}/matrix/matrix_file.cpp)
 
 add_library(fuzz_hashing STATIC ${core}/hashing/sha256.cpp)

@@ -7,6 +7,7 @@ add_library(estbench_sim STATIC
   arm_forces.cpp
   plant.cpp
   truth_recorder.cpp
+  chain_dynamics.cpp
   dense_reports.cpp
   simulate.cpp
   kinematics.cpp)
@@ -15,5 +16,5 @@ set_target_properties(estbench_sim PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUI
 target_compile_options(estbench_sim PRIVATE -UNDEBUG -Wall -Wextra -Wno-array-bounds)
 target_link_libraries(estbench_sim
   PUBLIC estbench_robot estbench_series
-  PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+  PRIVATE SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_sim)

@@ -33,7 +33,8 @@ ComputedTorqueController::ComputedTorqueController(ArmModel& plant, std::vector<
       controller_model_(controller_model),
       q_ref_(joints_.size()),
       qd_ref_(joints_.size()),
-      qdd_ref_(joints_.size()) {
+      qdd_ref_(joints_.size()),
+      desired_udot_(joints_.size()) {
     if (controller_model_) controller_state_ = controller_model_->system().getDefaultState();
 }
 
@@ -76,14 +77,31 @@ void ComputedTorqueController::calcForce(const SimTK::State& state, SimTK::Vecto
     SimTK::Vector& applied = SimTK::Value<SimTK::Vector>::updDowncast(
         state.updCacheEntry(plant_.forces().getMySubsystemIndex(), torque_entry_));
     for (std::size_t j = 0; j < n; ++j) {
-        double tau = tau_[int(j)];
-        if (settings_.friction_compensation != 0.0)
-            tau += settings_.friction_compensation * friction_torque_nm(joints_[j], qd_ref_[j]);
-        const double limit = joints_[j].peak_torque_nm;
-        tau = std::clamp(tau, -limit, limit);
+        const double tau = saturate(j, tau_[int(j)]);
         applied[int(j)] = tau;
         plant_.joint(j).applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
     }
+}
+
+double ComputedTorqueController::saturate(std::size_t j, double tau_nm) const {
+    if (settings_.friction_compensation != 0.0)
+        tau_nm += settings_.friction_compensation * friction_torque_nm(joints_[j], qd_ref_[j]);
+    const double limit = joints_[j].peak_torque_nm;
+    return std::clamp(tau_nm, -limit, limit);
+}
+
+void ComputedTorqueController::torque_at(double t_s, const double* q_rad, const double* u_rad_s,
+                                         double* tau_nm) const {
+    const std::size_t n = joints_.size();
+    reference_.evaluate(t_s, q_ref_.data(), qd_ref_.data(), qdd_ref_.data());
+    const double wn = settings_.natural_frequency_rad_s;
+    const double kp = wn * wn, kd = 2.0 * wn;
+    for (std::size_t j = 0; j < n; ++j)
+        desired_udot_[j] = qdd_ref_[j] + kp * (q_ref_[j] - q_rad[j]) + kd * (qd_ref_[j] - u_rad_s[j]);
+    ChainDynamics& chain = (controller_model_ ? *controller_model_ : plant_).chain();
+    chain.set_configuration(q_rad);
+    chain.inverse_dynamics(u_rad_s, desired_udot_.data(), tau_nm);
+    for (std::size_t j = 0; j < n; ++j) tau_nm[j] = saturate(j, tau_nm[j]);
 }
 
 }  // namespace estbench::sim_detail

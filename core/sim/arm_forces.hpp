@@ -50,7 +50,15 @@ public:
     // The saturated actuator torques (N·m) applied in `state`; needs Stage::Dynamics.
     const SimTK::Vector& applied_torque(const SimTK::State& state) const;
 
+    // The same torques at (t, q, u) without Simbody: the same law, the inverse dynamics by the
+    // controller model's ChainDynamics (whose configuration this sets to q).
+    void torque_at(double t_s, const double* q_rad, const double* u_rad_s, double* tau_nm) const;
+
 private:
+    // Adds the friction feed-forward at the reference velocity (set by the last reference
+    // evaluation) to joint j's inverse-dynamics torque and saturates it.
+    double saturate(std::size_t j, double tau_nm) const;
+
     ArmModel& plant_;
     std::vector<JointDescription> joints_;
     const ReferenceTrajectory& reference_;
@@ -58,7 +66,7 @@ private:
     const ArmModel* controller_model_;
     mutable SimTK::State controller_state_;  // scratch, when controller_model_ is set
     mutable SimTK::CacheEntryIndex torque_entry_;
-    mutable std::vector<double> q_ref_, qd_ref_, qdd_ref_;
+    mutable std::vector<double> q_ref_, qd_ref_, qdd_ref_, desired_udot_;
     mutable SimTK::Vector udot_desired_, tau_;
 };
 

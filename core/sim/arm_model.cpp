@@ -14,6 +14,15 @@ using SimTK::Vec3;
 
 Vec3 vec3(const std::array<double, 3>& v) { return Vec3(v[0], v[1], v[2]); }
 
+Eigen::Vector3d eigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+Eigen::Matrix3d eigen(const SimTK::Mat33& m) {
+    Eigen::Matrix3d out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out(r, c) = m(r, c);
+    return out;
+}
+
 // Where a URDF link sits: on which Simbody body ("slot": 0 = Ground, j + 1 = the child of
 // actuated joint j) and where its frame is in that body's frame.
 struct Placement {
@@ -134,6 +143,7 @@ ArmModel::ArmModel(const RobotDescription& robot, const std::optional<PayloadSpe
     }
 
     joints_.reserve(robot.joints.size());  // parent_body below may refer into joints_
+    std::vector<ChainBody> chain(robot.joints.size());  // the same numbers, for ChainDynamics
     try {
         for (std::size_t j = 0; j < robot.joints.size(); ++j) {
             const MassSum& body = mass[j + 1];
@@ -148,8 +158,16 @@ ArmModel::ArmModel(const RobotDescription& robot, const std::optional<PayloadSpe
             SimTK::MobilizedBody& parent_body =
                 parent.slot == 0 ? static_cast<SimTK::MobilizedBody&>(matter_.updGround())
                                  : static_cast<SimTK::MobilizedBody&>(joints_[parent.slot - 1]);
-            joints_.emplace_back(parent_body, parent.X_slot_link * Transform(R_axis),
-                                 SimTK::Body::Rigid(properties), Transform(R_axis));
+            const Transform X_parent_fixed = parent.X_slot_link * Transform(R_axis);
+            joints_.emplace_back(parent_body, X_parent_fixed, SimTK::Body::Rigid(properties), Transform(R_axis));
+            ChainBody& link = chain[j];
+            link.parent = static_cast<int>(parent.slot) - 1;
+            link.R_parent_fixed = eigen(X_parent_fixed.R().asMat33());
+            link.p_parent_fixed_m = eigen(X_parent_fixed.p());
+            link.R_mobilizer_body = eigen((~R_axis).asMat33());
+            link.mass_kg = properties.getMass();
+            link.com_m = eigen(properties.getMassCenter());
+            link.inertia_about_origin_kg_m2 = eigen(properties.getInertia().toMat33());
         }
     } catch (const SimTK::Exception::Base& error) {
         throw SimulationError(std::string("robot '") + robot.name + "': Simbody rejected the model: " + error.what());
@@ -157,6 +175,7 @@ ArmModel::ArmModel(const RobotDescription& robot, const std::optional<PayloadSpe
     end_effector_body_ = joints_[ee->second.slot - 1];
     X_body_end_effector_ = ee->second.X_slot_link;
     if (gravity) gravity_.emplace(forces_, matter_, -SimTK::UnitVec3(SimTK::ZAxis), standard_gravity_m_s2);
+    chain_ = std::make_unique<ChainDynamics>(std::move(chain), gravity ? standard_gravity_m_s2 : 0.0);
 }
 
 const SimTK::State& ArmModel::realize_topology() { return system_.realizeTopology(); }

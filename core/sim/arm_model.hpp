@@ -5,10 +5,12 @@
 #pragma once
 
 #include "robot/robot_description.hpp"
+#include "sim/chain_dynamics.hpp"
 #include "sim/simulation.hpp"
 
 #include <Simbody.h>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -51,6 +53,10 @@ public:
     // End-effector pose in Ground (the URDF root frame); state realized to Position.
     SimTK::Transform end_effector_pose(const SimTK::State& state) const;
 
+    // The same model's dynamics computed without Simbody (for dense truth reports). Not shared
+    // between threads: it keeps the configuration last set.
+    ChainDynamics& chain() const { return *chain_; }
+
     // Generalized forces (N·m) that produce udot at the state's q, u with gravity (if the model
     // has it) and no other force: M(q) udot + c(q, u) - g(q). Needs Stage::Velocity.
     void inverse_dynamics(const SimTK::State& state, const SimTK::Vector& udot, SimTK::Vector& tau) const;
@@ -63,6 +69,7 @@ private:
     std::vector<SimTK::MobilizedBody::Pin> joints_;
     SimTK::MobilizedBody end_effector_body_;
     SimTK::Transform X_body_end_effector_;
+    std::unique_ptr<ChainDynamics> chain_;
 };
 
 }  // namespace estbench::sim_detail

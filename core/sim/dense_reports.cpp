@@ -47,15 +47,20 @@ void DenseReporter::write_exact(const StepEnd& end) {
 
 void DenseReporter::write_realized(const StepEnd& a, const StepEnd& b, double t_s) {
     hermite(a, b, t_s, q_.data(), u_.data());
-    const SimTK::State& s = set_scratch(t_s, SimTK::Stage::Acceleration);
-    copy(s.getUDot(), udot_);
-    const double* torque = nullptr;
-    if (plant_->controller) {
-        copy(plant_->controller->applied_torque(s), torque_);
-        torque = torque_.data();
+    double energy = 0.0;
+    if (mode_ == AccelerationReports::realized_by_simbody) {
+        const SimTK::State& s = set_scratch(t_s, SimTK::Stage::Acceleration);
+        copy(s.getUDot(), udot_);
+        if (plant_->controller) copy(plant_->controller->applied_torque(s), torque_);
+        if (recorder_.wants_energy()) energy = plant_->model->system().calcEnergy(s);
+    } else {
+        computed_accelerations(*plant_, t_s, q_.data(), u_.data(), udot_.data(), torque_.data());
+        // Energy needs the state realized; only tests ask for it.
+        if (recorder_.wants_energy())
+            energy = plant_->model->system().calcEnergy(set_scratch(t_s, SimTK::Stage::Dynamics));
     }
-    const double energy = recorder_.wants_energy() ? plant_->model->system().calcEnergy(s) : 0.0;
-    recorder_.write(next_, {t_s, q_.data(), u_.data(), udot_.data(), torque, energy});
+    recorder_.write(next_, {t_s, q_.data(), u_.data(), udot_.data(),
+                            plant_->controller ? torque_.data() : nullptr, energy});
     ++next_;
 }
 
@@ -122,7 +127,7 @@ void DenseReporter::step_end(const SimTK::State& state) {
         pending_ -= keep_from;
     }
     capture(state, steps_[size_++]);
-    if (mode_ == AccelerationReports::realized) {
+    if (mode_ != AccelerationReports::interpolated) {
         const StepEnd& a = steps_[size_ - 2];
         const StepEnd& b = steps_[size_ - 1];
         while (!done() && report_time_s(next_) <= b.t_s) {

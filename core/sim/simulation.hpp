@@ -39,14 +39,18 @@ enum class IntegratorKind { cpodes_bdf, runge_kutta_merson };
 
 // How u-dot is obtained at report times that fall inside an integrator step (q and u there are
 // always the cubic Hermite interpolant of the step's ends):
-//   realized:     Simbody realizes the interpolated state to Stage::Acceleration, one realize
-//                 (~15-25 us with Debian's Simbody) per report; exact for that state.
+//   realized:     u-dot of the interpolated state from the model's equations of motion, computed
+//                 by ChainDynamics (recursive Newton-Euler and the composite-body mass matrix,
+//                 ~1-2 us per report); exact for that state, the same as realized_by_simbody to
+//                 rounding (tests/sim/test_chain_dynamics.cpp).
+//   realized_by_simbody: Simbody realizes the interpolated state to Stage::Acceleration, one
+//                 realize (~15-25 us with Debian's Simbody) per report: the reference.
 //   interpolated: u-dot is realized at every step end only (the integrator needs it there
 //                 anyway) and interpolated between them by a cubic through the four nearest
 //                 step ends; free, with a small interpolation error (measured and bounded in
 //                 tests/sim/test_truth_acceleration.cpp). Torques are interpolated the same way.
 // Reports that coincide with step ends are exact in both modes.
-enum class AccelerationReports { realized, interpolated };
+enum class AccelerationReports { realized, realized_by_simbody, interpolated };
 
 struct SimulationOptions {
     double report_rate_hz = 10000.0;  // truth reported at k / report_rate_hz exactly, k = 0, 1, ...
