@@ -1,8 +1,9 @@
 // How fast the ground truth is made: a 10 s pick-and-place motion of the Jaco2 (minimum-jerk
 // joint moves at up to ~90 % of the speed limits, 0.3 kg grasped at 3.5 s and released at 8.1 s),
 // simulated with the default options and its truth reported at 1 kHz and 10 kHz, with u-dot at
-// every report realized by Simbody (the default, /0) or interpolated between realized step
-// ends (/1). The counter x_real_time is simulated seconds per wall-clock second.
+// every report computed from the state by ChainDynamics (the default, u_dot:0), realized by
+// Simbody (u_dot:1, the reference) or interpolated between realized step ends (u_dot:2). The
+// counter x_real_time is simulated seconds per wall-clock second.
 #include "robot/robot_description.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/joint_segment_trajectory.hpp"
@@ -44,7 +45,9 @@ void BM_SimulatePickAndPlace(benchmark::State& state) {
     static const PickAndPlace motion;
     SimulationOptions options;
     options.report_rate_hz = double(state.range(0));
-    options.acceleration_reports = state.range(1) ? AccelerationReports::interpolated : AccelerationReports::realized;
+    constexpr AccelerationReports modes[] = {AccelerationReports::realized, AccelerationReports::realized_by_simbody,
+                                             AccelerationReports::interpolated};
+    options.acceleration_reports = modes[state.range(1)];
     options.payload = PayloadSpec{};
     options.payload_events = {{3.5, true}, {8.1, false}};
     double wall_s = 0.0, simulated_s = 0.0, speed_ratio = 0.0, torque_ratio = 0.0;
@@ -75,8 +78,8 @@ void BM_SimulatePickAndPlace(benchmark::State& state) {
     state.counters["peak_torque_of_peak"] = torque_ratio;
 }
 BENCHMARK(BM_SimulatePickAndPlace)
-    ->ArgNames({"report_hz", "interpolated"})
-    ->ArgsProduct({{1000, 10000}, {0, 1}})
+    ->ArgNames({"report_hz", "u_dot"})
+    ->ArgsProduct({{1000, 10000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);

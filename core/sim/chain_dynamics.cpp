@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +16,7 @@ ChainDynamics::ChainDynamics(std::vector<ChainBody> bodies, double gravity_m_s2)
             throw std::invalid_argument("ChainDynamics: a body's parent must come before it");
     axis_in_body_.resize(n);
     for (std::size_t i = 0; i < n; ++i) axis_in_body_[i] = bodies_[i].R_mobilizer_body.transpose().col(2);
+    configuration_q_rad_.assign(n, std::nan(""));  // matches no q: the first call computes
     R_body_parent_.assign(n, Eigen::Matrix3d::Identity());
     p_parent_body_m_.assign(n, Eigen::Vector3d::Zero());
     for (auto* v : {&omega_, &alpha_, &accel_, &force_, &moment_, &composite_first_moment_})
@@ -28,6 +30,9 @@ ChainDynamics::ChainDynamics(std::vector<ChainBody> bodies, double gravity_m_s2)
 }
 
 void ChainDynamics::set_configuration(const double* q_rad) {
+    // The controller and the plant often ask for the same q in a row.
+    if (std::equal(q_rad, q_rad + bodies_.size(), configuration_q_rad_.begin())) return;
+    std::copy(q_rad, q_rad + bodies_.size(), configuration_q_rad_.begin());
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
         const ChainBody& b = bodies_[i];
         const double c = std::cos(q_rad[i]), s = std::sin(q_rad[i]);

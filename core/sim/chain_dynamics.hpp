@@ -54,6 +54,7 @@ private:
     std::vector<ChainBody> bodies_;
     std::vector<Eigen::Vector3d> axis_in_body_;  // the joint axis (F's z) in B: constant
     double gravity_m_s2_;
+    std::vector<double> configuration_q_rad_;  // the q of the poses below
     // Per body, for the current q: R_BP (parent axes to body axes) and B's origin in P.
     std::vector<Eigen::Matrix3d> R_body_parent_;
     std::vector<Eigen::Vector3d> p_parent_body_m_;
