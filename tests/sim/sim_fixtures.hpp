@@ -19,6 +19,12 @@ inline std::string jaco_side_file() {
 }
 inline RobotDescription load_jaco() { return load_robot_description(jaco_urdf(), jaco_side_file()); }
 
+// q + d, joint by joint: a configuration offset from another.
+inline std::vector<double> offset(std::vector<double> q, const std::vector<double>& d) {
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] += d[j];
+    return q;
+}
+
 // Holds q forever.
 class HoldTrajectory final : public ReferenceTrajectory {
 public:

@@ -102,13 +102,10 @@ class ChainDynamicsAgainstSimbody : public ::testing::TestWithParam<EndToEnd> {}
 TEST_P(ChainDynamicsAgainstSimbody, SameAccelerationsAndTorquesAtEveryReport) {
     const EndToEnd& c = GetParam();
     const RobotDescription robot = testing::load_jaco();
-    const auto plus = [](std::vector<double> q, const std::vector<double>& d) {
-        for (std::size_t j = 0; j < q.size(); ++j) q[j] += d[j];
-        return q;
-    };
+    using testing::offset;
     const std::vector<double> home = robot.home_q_rad;
-    const auto pick = plus(home, {0.6, -0.45, 0.2, 0.0, 0.4, 0.5});
-    const auto place = plus(home, {0.0, -0.45, 0.2, 0.3, 0.4, -0.2});
+    const auto pick = offset(home, {0.6, -0.45, 0.2, 0.0, 0.4, 0.5});
+    const auto place = offset(home, {0.0, -0.45, 0.2, 0.3, 0.4, -0.2});
     const JointSegmentTrajectory motion(home, {{pick, 1.5}, {pick, 0.5}, {place, 1.5}, {home, 1.0}});
     SimulationOptions computed;
     computed.report_rate_hz = 2000.0;

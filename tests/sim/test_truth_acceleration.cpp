@@ -120,15 +120,12 @@ INSTANTIATE_TEST_SUITE_P(Integrators, DenseReports,
 // jerk jump puts a kink in u-dot that a cubic through neighbouring step ends rounds off.
 TEST(TruthAcceleration, InterpolatedAccelerationsStayNearRealizedOnes) {
     const RobotDescription robot = testing::load_jaco();
-    const auto plus = [](std::vector<double> q, const std::vector<double>& d) {
-        for (std::size_t j = 0; j < q.size(); ++j) q[j] += d[j];
-        return q;
-    };
+    using testing::offset;
     const std::vector<double> home = robot.home_q_rad;
-    const auto above_pick = plus(home, {0.6, -0.3, 0.4, 0.0, 0.3, 0.5});
-    const auto pick = plus(above_pick, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
-    const auto above_place = plus(home, {0.0, -0.3, 0.4, 0.3, 0.3, -0.2});
-    const auto place = plus(above_place, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
+    const auto above_pick = offset(home, {0.6, -0.3, 0.4, 0.0, 0.3, 0.5});
+    const auto pick = offset(above_pick, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
+    const auto above_place = offset(home, {0.0, -0.3, 0.4, 0.3, 0.3, -0.2});
+    const auto place = offset(above_place, {0.0, -0.15, -0.2, 0.0, 0.1, 0.0});
     const JointSegmentTrajectory motion(home, {{above_pick, 2.0}, {pick, 1.0}, {pick, 1.0}, {above_pick, 1.0},
                                                {above_place, 2.0}, {place, 0.7}, {place, 0.8}, {home, 1.5}});
     SimulationOptions realized;
