@@ -19,6 +19,19 @@ inline std::string jaco_side_file() {
 }
 inline RobotDescription load_jaco() { return load_robot_description(jaco_urdf(), jaco_side_file()); }
 
+// max |a[i] - b[i]| over two series of one length (two simulations' truths compared).
+inline double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+    double out = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) out = std::max(out, std::abs(a[i] - b[i]));
+    return out;
+}
+
+inline double max_abs(const std::vector<double>& a) {
+    double out = 0.0;
+    for (const double x : a) out = std::max(out, std::abs(x));
+    return out;
+}
+
 // q + d, joint by joint: a configuration offset from another.
 inline std::vector<double> offset(std::vector<double> q, const std::vector<double>& d) {
     for (std::size_t j = 0; j < q.size(); ++j) q[j] += d[j];

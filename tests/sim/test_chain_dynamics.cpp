@@ -124,15 +124,11 @@ TEST_P(ChainDynamicsAgainstSimbody, SameAccelerationsAndTorquesAtEveryReport) {
     ASSERT_EQ(a.integrator_steps, b.integrator_steps);
     EXPECT_EQ(a.truth.position_rad.data, b.truth.position_rad.data);
     EXPECT_EQ(a.truth.velocity_rad_s.data, b.truth.velocity_rad_s.data);
-    double da = 0, dtau = 0, peak_a = 0, peak_tau = 0;
-    for (std::size_t i = 0; i < a.truth.acceleration_rad_s2.data.size(); ++i) {
-        da = std::max(da, std::abs(a.truth.acceleration_rad_s2.data[i] - b.truth.acceleration_rad_s2.data[i]));
-        peak_a = std::max(peak_a, std::abs(b.truth.acceleration_rad_s2.data[i]));
-    }
-    for (std::size_t i = 0; i < a.applied_torque_nm.data.size(); ++i) {
-        dtau = std::max(dtau, std::abs(a.applied_torque_nm.data[i] - b.applied_torque_nm.data[i]));
-        peak_tau = std::max(peak_tau, std::abs(b.applied_torque_nm.data[i]));
-    }
+    ASSERT_EQ(a.applied_torque_nm.data.size(), b.applied_torque_nm.data.size());
+    const double da = testing::max_abs_difference(a.truth.acceleration_rad_s2.data, b.truth.acceleration_rad_s2.data);
+    const double dtau = testing::max_abs_difference(a.applied_torque_nm.data, b.applied_torque_nm.data);
+    const double peak_a = testing::max_abs(b.truth.acceleration_rad_s2.data);
+    const double peak_tau = testing::max_abs(b.applied_torque_nm.data);
     std::printf("[ figure ] %s: ChainDynamics vs Simbody realize over %zu reports: u-dot %.3g rad/s^2 (peak %.3g), "
                 "torque %.3g N·m (peak %.3g)\n",
                 c.name, a.truth.sample_count(), da, peak_a, dtau, peak_tau);

@@ -139,12 +139,9 @@ TEST(TruthAcceleration, InterpolatedAccelerationsStayNearRealizedOnes) {
     ASSERT_EQ(a.integrator_steps, b.integrator_steps);
     EXPECT_EQ(a.truth.position_rad.data, b.truth.position_rad.data);
     EXPECT_EQ(a.truth.velocity_rad_s.data, b.truth.velocity_rad_s.data);
-    double da = 0, dtau = 0, peak = 0;
-    for (std::size_t i = 0; i < a.truth.acceleration_rad_s2.data.size(); ++i) {
-        da = std::max(da, std::abs(a.truth.acceleration_rad_s2.data[i] - b.truth.acceleration_rad_s2.data[i]));
-        dtau = std::max(dtau, std::abs(a.applied_torque_nm.data[i] - b.applied_torque_nm.data[i]));
-        peak = std::max(peak, std::abs(a.truth.acceleration_rad_s2.data[i]));
-    }
+    const double da = testing::max_abs_difference(a.truth.acceleration_rad_s2.data, b.truth.acceleration_rad_s2.data);
+    const double dtau = testing::max_abs_difference(a.applied_torque_nm.data, b.applied_torque_nm.data);
+    const double peak = testing::max_abs(a.truth.acceleration_rad_s2.data);
     std::printf("[ figure ] interpolated vs realized u-dot: max difference %.3g rad/s^2 (peak |udot| %.3g), torque "
                 "%.3g N·m, %ld steps\n",
                 da, peak, dtau, a.integrator_steps);
