@@ -124,7 +124,7 @@ bool on_report_grid(const TruthInterpolator& truth, const double* times_s, std::
 std::vector<JointScore> score_estimates(const KinematicSeries& truth,
                                         const KinematicSeries& estimates,
                                         const ScoringOptions& options) {
-    return score_estimates(ScoringTruth(truth), estimates, options);
+    return score_estimates(ScoringTruth(truth, options.rest), estimates, options);
 }
 
 std::vector<JointScore> score_estimates(const ScoringTruth& prepared,
@@ -168,7 +168,7 @@ std::vector<JointScore> score_estimates(const ScoringTruth& prepared,
     // Unshifted errors: the truth at each estimate's own time.
     std::vector<ErrorSums> velocity(joints), acceleration(joints);
     std::vector<StillPeriodScore> still;
-    for (std::size_t j = 0; j < joints; ++j) still.emplace_back(rest_intervals(truth, j, options.rest));
+    for (std::size_t j = 0; j < joints; ++j) still.emplace_back(prepared.rest_intervals(j, options.rest));
     std::vector<double> q(joints), qd(joints), qdd(joints);
     for (std::size_t k = 0; k < count; ++k) {
         const std::size_t row = first + k;

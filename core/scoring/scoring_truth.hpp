@@ -1,11 +1,15 @@
-// A truth series as the scoring reads it: its interpolator and the row-major q, qd, qdd read
-// in place. No copy: a 15 s, 10 kHz, 6-joint truth is 20 MB, whose fresh pages cost more than
-// scoring a 10 kHz estimate on a virtual machine.
+// A truth series as the scoring reads it: its interpolator, the row-major q, qd, qdd read in
+// place, and each joint's rest intervals. No copy: a 15 s, 10 kHz, 6-joint truth is 20 MB,
+// whose fresh pages cost more than scoring a 10 kHz estimate on a virtual machine. Built once
+// per cell and shared by its runs: the rest intervals scan the whole truth (6% of a matrix's
+// CPU when every run did it).
 #pragma once
 
+#include "scoring/rest_periods.hpp"
 #include "series/truth_interpolation.hpp"
 
 #include <cstddef>
+#include <vector>
 
 namespace estbench {
 
@@ -22,7 +26,8 @@ class ScoringTruth {
 public:
     // Keeps a reference: `truth` must outlive this. Throws ScoringError for a truth that
     // cannot be interpolated (fewer than 2 reports, times out of order, sizes that differ).
-    explicit ScoringTruth(const KinematicSeries& truth);
+    // Finds the rest intervals of every joint under `rest`.
+    explicit ScoringTruth(const KinematicSeries& truth, const RestSettings& rest = {});
 
     const TruthInterpolator& interpolator() const { return interpolator_; }
     const KinematicSeries& series() const { return interpolator_.truth(); }
@@ -37,6 +42,10 @@ public:
         return {q_[a], q_[b] - q_[a], qd_[a], qdd_[a], qd_[b], qdd_[b]};
     }
 
+    // The joint's rest intervals under `settings`: those found at construction when the
+    // settings are the same, found afresh otherwise.
+    std::vector<RestInterval> rest_intervals(std::size_t joint, const RestSettings& settings) const;
+
 private:
     const double* matrix(int derivative_order) const {
         return derivative_order == 0 ? q_ : derivative_order == 1 ? qd_ : qdd_;
@@ -47,6 +56,8 @@ private:
     const double* q_;
     const double* qd_;
     const double* qdd_;
+    RestSettings rest_settings_;
+    std::vector<std::vector<RestInterval>> rest_;  // per joint
 };
 
 }  // namespace estbench

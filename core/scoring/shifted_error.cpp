@@ -28,9 +28,10 @@ template <bool WithDerivatives>
     }
 }
 
-// Any instant: locate it and build its own weights.
+// Any instant: locate it and build its own weights. Sums by value: a sweep's sums then stay
+// in registers (a reference to them, passed to this out-of-line call, kept them in memory).
 template <bool WithDerivatives>
-void add_located(Sums& sums, const ScoringTruth& truth, double t_s, double estimate,
+Sums add_located(Sums sums, const ScoringTruth& truth, double t_s, double estimate,
                  std::size_t joint, int r) {
     const TruthLocation location = truth.interpolator().locate(t_s);
     const double h = truth.interpolator().interval_step_s(location.interval);
@@ -40,6 +41,7 @@ void add_located(Sums& sums, const ScoringTruth& truth, double t_s, double estim
         add<true>(sums, estimate, data, w0, hermite_weights(location.s, h, r + 1));
     else
         add<false>(sums, estimate, data, w0, w0);
+    return sums;
 }
 
 // A shift on a uniform grid: t - tau = t_(i + m) + s h for every report time t_i.
@@ -48,6 +50,13 @@ struct GridShift {
     double s = 0.0;
     HermiteWeights w0, w1;
 };
+
+// The sweeps go over the estimates in blocks of kBlock and, within a block, one series at a
+// time: each series then reads its truth rows as one forward stream (which the hardware
+// prefetches), where a sample-by-sample pass over all series interleaves 3 streams per series
+// (12 series: 36) and stalls on nearly every truth load. Every series still sums its samples
+// in the same order, so the sums are the same to the bit.
+constexpr std::size_t kBlock = 256;
 
 // Instants between the reports of a uniform truth: the location is arithmetic and the step
 // powers are the same for every sample; only the basis depends on the sample.
@@ -64,19 +73,26 @@ void sweep_between_reports(const ScoringTruth& truth, const EstimateInstants& in
         scales0.push_back(hermite_scales(h, s.derivative_order));
         scales1.push_back(hermite_scales(h, s.derivative_order + 1));
     }
-    for (std::size_t k = 0; k < instants.count; ++k) {
-        const double t = instants.at(k) - start_s;
+    double times[kBlock];
+    for (std::size_t k0 = 0; k0 < instants.count; k0 += kBlock) {
+        const std::size_t k1 = std::min(instants.count, k0 + kBlock);
+        for (std::size_t k = k0; k < k1; ++k) times[k - k0] = instants.at(k) - start_s;
         for (std::size_t n = 0; n < series.size(); ++n) {
-            const double u = (t - series[n].tau_s) * inverse_h;
-            const double interval = std::clamp(std::floor(u), 0.0, last_interval);
-            const double s = std::clamp(u - interval, 0.0, 1.0);
-            const int r = series[n].derivative_order;
-            const HermiteWeights w0 = hermite_weights(hermite_basis(s, r), scales0[n]);
-            const HermiteWeights w1 =
-                WithDerivatives ? hermite_weights(hermite_basis(s, r + 1), scales1[n]) : w0;
-            add<WithDerivatives>(
-                sums[n], series[n].estimates.at(k),
-                truth.interval(series[n].joint, static_cast<std::size_t>(interval)), w0, w1);
+            const ShiftedSeries& one = series[n];
+            const int r = one.derivative_order;
+            Sums own = sums[n];
+            for (std::size_t k = k0; k < k1; ++k) {
+                const double u = (times[k - k0] - one.tau_s) * inverse_h;
+                const double interval = std::clamp(std::floor(u), 0.0, last_interval);
+                const double s = std::clamp(u - interval, 0.0, 1.0);
+                const HermiteWeights w0 = hermite_weights(hermite_basis(s, r), scales0[n]);
+                const HermiteWeights w1 =
+                    WithDerivatives ? hermite_weights(hermite_basis(s, r + 1), scales1[n]) : w0;
+                add<WithDerivatives>(own, one.estimates.at(k),
+                                     truth.interval(one.joint, static_cast<std::size_t>(interval)),
+                                     w0, w1);
+            }
+            sums[n] = own;
         }
     }
 }
@@ -93,9 +109,9 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         for (std::size_t k = 0; k < instants.count; ++k) {
             const double t = instants.at(k);
             for (std::size_t n = 0; n < series.size(); ++n)
-                add_located<WithDerivatives>(sums[n], truth, t - series[n].tau_s,
-                                             series[n].estimates.at(k), series[n].joint,
-                                             series[n].derivative_order);
+                sums[n] = add_located<WithDerivatives>(sums[n], truth, t - series[n].tau_s,
+                                                       series[n].estimates.at(k), series[n].joint,
+                                                       series[n].derivative_order);
         }
         return;
     }
@@ -114,22 +130,32 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
                                    : shift.w0;
     }
     const auto last_interval = static_cast<std::int64_t>(dense.report_count()) - 2;
-    for (std::size_t k = 0; k < instants.count; ++k) {
-        const double t = instants.at(k);
-        const std::int64_t report = std::llround((t - start_s) * inverse_h);
+    std::int64_t reports[kBlock];
+    for (std::size_t k0 = 0; k0 < instants.count; k0 += kBlock) {
+        const std::size_t k1 = std::min(instants.count, k0 + kBlock);
+        for (std::size_t k = k0; k < k1; ++k)
+            // On the grid, within 1e-6 steps of a whole number >= 0: truncating x + 0.5 is
+            // llround's answer without its library call.
+            reports[k - k0] = static_cast<std::int64_t>((instants.at(k) - start_s) * inverse_h + 0.5);
         for (std::size_t n = 0; n < series.size(); ++n) {
-            const std::int64_t i = report + shifts[n].m;
-            if (i >= 0 && i <= last_interval) {
-                add<WithDerivatives>(sums[n], series[n].estimates.at(k),
-                                     truth.interval(series[n].joint, static_cast<std::size_t>(i)),
-                                     shifts[n].w0, shifts[n].w1);
-            } else {
-                // The last report itself (s == 0 one past the last interval), or a time the
-                // caller let fall just outside: the general path clamps and checks.
-                add_located<WithDerivatives>(sums[n], truth, t - series[n].tau_s,
-                                             series[n].estimates.at(k), series[n].joint,
-                                             series[n].derivative_order);
+            const ShiftedSeries& one = series[n];
+            const GridShift& shift = shifts[n];
+            Sums own = sums[n];
+            for (std::size_t k = k0; k < k1; ++k) {
+                const std::int64_t i = reports[k - k0] + shift.m;
+                if (i >= 0 && i <= last_interval) {
+                    add<WithDerivatives>(own, one.estimates.at(k),
+                                         truth.interval(one.joint, static_cast<std::size_t>(i)),
+                                         shift.w0, shift.w1);
+                } else {
+                    // The last report itself (s == 0 one past the last interval), or a time the
+                    // caller let fall just outside: the general path clamps and checks.
+                    own = add_located<WithDerivatives>(own, truth, instants.at(k) - one.tau_s,
+                                                       one.estimates.at(k), one.joint,
+                                                       one.derivative_order);
+                }
             }
+            sums[n] = own;
         }
     }
 }

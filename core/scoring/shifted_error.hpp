@@ -11,8 +11,8 @@
 // the truth's rounding by ~720/h^4); the term it drops averages out when the errors are
 // uncorrelated with x'' and vanishes at a perfect fit.
 //
-// One sweep over the estimates evaluates many series, each at its own shift: the truth rows a
-// sample needs are then loaded once for all of them.
+// One sweep over the estimates evaluates many series, each at its own shift, block by block
+// of estimates: a block's truth rows are loaded once for all series and stay in cache.
 #pragma once
 
 #include "scoring/scoring_truth.hpp"

@@ -2,6 +2,7 @@
 // largest false motion of estimates with known errors there.
 #include "scoring/rest_periods.hpp"
 #include "scoring/scores.hpp"
+#include "scoring/scoring_truth.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,6 +39,20 @@ TEST(RestPeriods, OnlyStopsAsLongAsTheMinimumCount) {
     RestSettings shorter;
     shorter.min_duration_s = 0.1;
     EXPECT_EQ(rest_intervals(stop_and_go_truth(), 0, shorter).size(), 2u);
+}
+
+TEST(RestPeriods, APreparedTruthKeepsItsIntervalsAndFindsOthersAfresh) {
+    const KinematicSeries truth = stop_and_go_truth();
+    const ScoringTruth prepared(truth);  // default settings: the one long stop
+    const std::vector<RestInterval> kept = prepared.rest_intervals(0, RestSettings{});
+    ASSERT_EQ(kept.size(), 1u);
+    EXPECT_EQ(kept[0].end_s, 1.0);
+    RestSettings shorter;
+    shorter.min_duration_s = 0.1;
+    const std::vector<RestInterval> other = prepared.rest_intervals(0, shorter);
+    ASSERT_EQ(other.size(), 2u);
+    EXPECT_EQ(other[1].begin_s, 2.0);
+    EXPECT_EQ(other[1].end_s, 2.1);
 }
 
 TEST(RestPeriods, RmseAndLargestFalseMotionOverTheEstimatesAtRest) {
