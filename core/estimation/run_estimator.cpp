@@ -91,12 +91,13 @@ EstimationRun empty_run(const PositionLog& log, const RunOptions& options, bool 
                            &out.acceleration_variance})
         m->joint_count = n;
     out.time_s.reserve(samples);
-    for (JointMatrix* m : {&out.position_rad, &out.velocity_rad_s, &out.acceleration_rad_s2})
-        m->data.reserve(samples * n);
-    if (variances)
-        for (JointMatrix* m :
-             {&out.position_variance, &out.velocity_variance, &out.acceleration_variance})
+    for (JointMatrix* m : {&out.velocity_rad_s, &out.acceleration_rad_s2}) m->data.reserve(samples * n);
+    if (options.keep_positions) out.position_rad.data.reserve(samples * n);
+    if (variances) {
+        for (JointMatrix* m : {&out.velocity_variance, &out.acceleration_variance})
             m->data.reserve(samples * n);
+        if (options.keep_positions) out.position_variance.data.reserve(samples * n);
+    }
     if (options.measure_update_time) run.update_time_ns.reserve(samples);
     return run;
 }
@@ -104,7 +105,7 @@ EstimationRun empty_run(const PositionLog& log, const RunOptions& options, bool 
 // Appends the estimate for sample k unless it is invalid; returns false (with run.failure set)
 // when it is.
 bool accept(EstimationRun& run, const EstimateView& view, std::size_t k, double t,
-            const std::string& plugin_id, bool variances) {
+            const std::string& plugin_id, bool variances, const RunOptions& options) {
     if (auto invalid = find_invalid(view, k, t)) {
         invalid->message = "plugin '" + plugin_id + "': " + invalid->message;
         run.failure = std::move(invalid);
@@ -112,11 +113,11 @@ bool accept(EstimationRun& run, const EstimateView& view, std::size_t k, double 
     }
     KinematicSeries& out = run.estimates;
     out.time_s.push_back(t);
-    append(out.position_rad, view.position_rad);
+    if (options.keep_positions) append(out.position_rad, view.position_rad);
     append(out.velocity_rad_s, view.velocity_rad_s);
     append(out.acceleration_rad_s2, view.acceleration_rad_s2);
     if (variances) {
-        append(out.position_variance, view.position_variance);
+        if (options.keep_positions) append(out.position_variance, view.position_variance);
         append(out.velocity_variance, view.velocity_variance);
         append(out.acceleration_variance, view.acceleration_variance);
     }
@@ -168,7 +169,7 @@ EstimationRun run_log_estimator(EstimatorInstance& instance, const PositionLog& 
                                 block(result.position_variance, k),
                                 block(result.velocity_variance, k),
                                 block(result.acceleration_variance, k)};
-        if (!accept(run, view, k, log.time_s[k], instance.info().id, variances)) return run;
+        if (!accept(run, view, k, log.time_s[k], instance.info().id, variances, options)) return run;
     }
     return run;
 }
@@ -211,7 +212,7 @@ EstimationRun run_estimator(EstimatorInstance& instance, const PositionLog& log,
             run.failure = std::move(failure);
             return run;
         }
-        if (!accept(run, view, k, t, instance.info().id, variances)) return run;
+        if (!accept(run, view, k, t, instance.info().id, variances, options)) return run;
     }
     return run;
 }

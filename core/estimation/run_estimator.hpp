@@ -35,11 +35,17 @@ struct RunOptions {
     // Time every update() call (steady_clock, ns) into EstimationRun::update_time_ns; for a log
     // estimator, its one estimate_log call.
     bool measure_update_time = false;
+    // Keep the estimated positions (and their variances). The scoring reads velocities and
+    // accelerations only: a matrix run that keeps no estimates for plots skips them, a third
+    // less memory written per run (which costs page faults and cache misses at 10 kHz). The
+    // positions are checked like every other output either way.
+    bool keep_positions = true;
 };
 
 struct EstimationRun {
     // One row per sample the estimator answered validly: all of them when failure is empty,
-    // the samples before the failing one otherwise. Variances only if the plugin reports them.
+    // the samples before the failing one otherwise. Variances only if the plugin reports them;
+    // position_rad and position_variance empty unless RunOptions::keep_positions.
     KinematicSeries estimates;
     // CPU time of each timed update() call, in ns, when RunOptions::measure_update_time.
     // A log estimator makes no update calls: its one entry is the estimate_log call's time

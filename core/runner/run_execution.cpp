@@ -51,6 +51,7 @@ std::vector<RunRow> execute_run(const RunInputs& in) {
         }
         RunOptions options;
         options.measure_update_time = true;
+        options.keep_positions = run.keep_estimates;  // only the kept estimates' file shows them
         estimation = run_estimator(*instance, in.log, options);
     }
     if (!estimation.ok()) {

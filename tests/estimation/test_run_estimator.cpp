@@ -98,6 +98,44 @@ TEST(RunEstimator, PassesGapsAndCollectsVariances) {
     EXPECT_EQ(run.estimates.velocity_rad_s.column(1), (std::vector<double>{2, 3, 4, 5}));
 }
 
+TEST(RunEstimator, WithoutKeptPositionsTheOtherOutputsAreTheSame) {
+    const auto library = load(kTestPlugins / "setup_echo.so");
+    ASSERT_TRUE(library);
+    auto log = sampled(regular_times(4, 0.5), 2, [](std::size_t j, double t) { return j + t; });
+    log.missed_samples = {0, 3, 0, 1};
+    const EstimatorSetup setup{2, 0.5, {0.01, {}}, {2.0, 0.0}};
+    EstimatorInstance kept_instance(library, setup), skipped_instance(library, setup);
+    const EstimationRun kept = run_estimator(kept_instance, log);
+    RunOptions options;
+    options.keep_positions = false;
+    const EstimationRun skipped = run_estimator(skipped_instance, log, options);
+    ASSERT_TRUE(kept.ok());
+    ASSERT_TRUE(skipped.ok());
+    EXPECT_FALSE(kept.estimates.position_rad.data.empty());
+    EXPECT_TRUE(skipped.estimates.position_rad.data.empty());
+    EXPECT_TRUE(skipped.estimates.position_variance.data.empty());
+    EXPECT_EQ(skipped.estimates.joint_count(), 2u);
+    EXPECT_EQ(skipped.estimates.time_s, kept.estimates.time_s);
+    EXPECT_EQ(skipped.estimates.velocity_rad_s.data, kept.estimates.velocity_rad_s.data);
+    EXPECT_EQ(skipped.estimates.acceleration_rad_s2.data, kept.estimates.acceleration_rad_s2.data);
+    EXPECT_EQ(skipped.estimates.velocity_variance.data, kept.estimates.velocity_variance.data);
+    EXPECT_EQ(skipped.estimates.acceleration_variance.data, kept.estimates.acceleration_variance.data);
+}
+
+TEST(RunEstimator, AnUnkeptPositionIsStillChecked) {
+    const auto library = load(kPlugins / "finite_difference.so");
+    ASSERT_TRUE(library);
+    const auto log = sampled({0.0, 1.0}, 1, [](std::size_t, double) { return 1e300; });
+    EstimatorInstance instance(library, EstimatorSetup{1, 1.0, {}, {}});
+    RunOptions options;
+    options.keep_positions = false;
+    const EstimationRun run = run_estimator(instance, log, options);
+    ASSERT_FALSE(run.ok());
+    EXPECT_EQ(run.failure->kind, RunFailureKind::invalid_output);
+    EXPECT_EQ(run.failure->quantity, "position");
+    EXPECT_EQ(run.failure->value, 1e300);
+}
+
 TEST(RunEstimator, MeasuresOneCpuTimePerUpdateWhenAsked) {
     const auto library = load(kPlugins / "finite_difference.so");
     ASSERT_TRUE(library);
