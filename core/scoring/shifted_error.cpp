@@ -28,6 +28,41 @@ template <bool WithDerivatives>
     }
 }
 
+// Two estimates of one series at a time, in the two lanes of a vector (GCC/Clang vector
+// extensions: SSE2 on x86-64): each lane does the very operations of add() on its own
+// estimate, in the same order, so every lane's value is add()'s to the bit; the sums then
+// take lane 0 before lane 1, the order add() would. Half the arithmetic instructions of two
+// add() calls; the grid's weights are one set per series.
+using Lanes = double __attribute__((vector_size(16)));
+
+Lanes apply(const HermiteWeights& w, const IntervalData& d0, const IntervalData& d1) {
+    const Lanes q{d0.q, d1.q}, q_difference{d0.q_difference, d1.q_difference};
+    const Lanes v0{d0.v0, d1.v0}, a0{d0.a0, d1.a0}, v1{d0.v1, d1.v1}, a1{d0.a1, d1.a1};
+    return w.base * q + w.q_difference * q_difference + w.velocity_start * v0 +
+           w.acceleration_start * a0 + w.velocity_end * v1 + w.acceleration_end * a1;
+}
+
+template <bool WithDerivatives>
+[[gnu::always_inline]] inline void add_two(Sums& sums, double estimate0, double estimate1,
+                                           const IntervalData& d0, const IntervalData& d1,
+                                           const HermiteWeights& w0, const HermiteWeights& w1) {
+    const Lanes error = Lanes{estimate0, estimate1} - apply(w0, d0, d1);
+    const Lanes squared = error * error;
+    if constexpr (WithDerivatives) {
+        const Lanes rate = apply(w1, d0, d1);
+        const Lanes slope = error * rate, curvature = rate * rate;
+        sums.squared += squared[0];
+        sums.slope += slope[0];
+        sums.curvature += curvature[0];
+        sums.squared += squared[1];
+        sums.slope += slope[1];
+        sums.curvature += curvature[1];
+    } else {
+        sums.squared += squared[0];
+        sums.squared += squared[1];
+    }
+}
+
 // Any instant: locate it and build its own weights. Sums by value: a sweep's sums then stay
 // in registers (a reference to them, passed to this out-of-line call, kept them in memory).
 template <bool WithDerivatives>
@@ -141,7 +176,16 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
             const ShiftedSeries& one = series[n];
             const GridShift& shift = shifts[n];
             Sums own = sums[n];
-            for (std::size_t k = k0; k < k1; ++k) {
+            std::size_t k = k0;
+            for (; k + 1 < k1; k += 2) {  // pairs inside the truth's intervals
+                const std::int64_t i0 = reports[k - k0] + shift.m, i1 = reports[k + 1 - k0] + shift.m;
+                if (!(i0 >= 0 && i1 <= last_interval)) break;  // reports increase: i0 < i1
+                add_two<WithDerivatives>(own, one.estimates.at(k), one.estimates.at(k + 1),
+                                         truth.interval(one.joint, static_cast<std::size_t>(i0)),
+                                         truth.interval(one.joint, static_cast<std::size_t>(i1)),
+                                         shift.w0, shift.w1);
+            }
+            for (; k < k1; ++k) {  // the rest of the block (its ends, or near the truth's ends)
                 const std::int64_t i = reports[k - k0] + shift.m;
                 if (i >= 0 && i <= last_interval) {
                     add<WithDerivatives>(own, one.estimates.at(k),
