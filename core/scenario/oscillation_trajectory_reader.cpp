@@ -15,6 +15,14 @@ namespace estbench {
 
 namespace {
 
+// A frequency in [0, max_oscillation_frequency_hz] (or (0, max] when it must be positive).
+double read_frequency_hz(const ScenarioNode& node, bool positive) {
+    const double hz = positive ? node.as_positive_number() : node.as_non_negative_number();
+    if (hz > max_oscillation_frequency_hz)
+        node.fail("expected at most " + format_number(max_oscillation_frequency_hz) +
+                  " Hz (the fastest oscillation a scenario may ask of a joint)");
+    return hz;
+}
 
 }  // namespace
 
@@ -56,10 +64,8 @@ TrajectoryReading read_oscillation_trajectory(const ScenarioNode& trajectory,
             sweep = s.as_choice({"linear", "exponential"}) == "linear" ? FrequencySweep::linear
                                                                         : FrequencySweep::exponential;
         const bool exponential = sweep == FrequencySweep::exponential;
-        const ScenarioNode start = trajectory.required("start_frequency_hz");
-        const ScenarioNode end = trajectory.required("end_frequency_hz");
-        start_hz = exponential ? start.as_positive_number() : start.as_non_negative_number();
-        end_hz = exponential ? end.as_positive_number() : end.as_non_negative_number();
+        start_hz = read_frequency_hz(trajectory.required("start_frequency_hz"), exponential);
+        end_hz = read_frequency_hz(trajectory.required("end_frequency_hz"), exponential);
     }
 
     const ScenarioNode joints = trajectory.required("joints");
@@ -84,7 +90,7 @@ TrajectoryReading read_oscillation_trajectory(const ScenarioNode& trajectory,
             oscillation.phase = chirp_phase_law(sweep, start_hz, end_hz, duration_s, phase_rad);
         } else {
             oscillation.phase =
-                constant_phase_law(joint.required("frequency_hz").as_non_negative_number(), phase_rad);
+                constant_phase_law(read_frequency_hz(joint.required("frequency_hz"), false), phase_rad);
         }
         oscillations.push_back(oscillation);
     }

@@ -33,6 +33,12 @@ public:
 // refused rather than left to exhaust memory or time (found by fuzz_scenario_yaml).
 inline constexpr double max_scenario_duration_s = 600.0;
 
+// The fastest joint oscillation a sinusoid or chirp may ask for. Loading scans the reference at
+// 200 samples per period of its fastest oscillation: a mutated 1e93 Hz made that scan's sample
+// count overflow (found by fuzz_scenario_yaml), and 1e5 Hz for 600 s would take hours. No arm
+// follows 100 Hz (3 deg at 100 Hz already needs 2e4 rad/s^2; the realism guard stops far lower).
+inline constexpr double max_oscillation_frequency_hz = 100.0;
+
 // The `simulation:` section.
 struct ScenarioSimulationSettings {
     double accuracy = 1e-8;  // relative accuracy of Simbody's error-controlled integrator

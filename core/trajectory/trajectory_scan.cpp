@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace estbench {
 
@@ -20,7 +21,14 @@ std::vector<JointExtremes> scan_trajectory(const ReferenceTrajectory& trajectory
     }
     std::vector<double> q(n), qd(n), qdd(n);
     const double duration_s = trajectory.duration_s();
-    const auto last = static_cast<long long>(std::floor(duration_s * sample_rate_hz));
+    // A guard for every caller (the scenario readers bound duration and rate far below it): a
+    // count past it would not end in reasonable time, or not fit a long long at all.
+    constexpr double max_samples = 1e9;
+    const double samples = std::floor(duration_s * sample_rate_hz);
+    if (!(samples <= max_samples))
+        throw TrajectoryError("trajectory scan: " + std::to_string(duration_s) + " s at " +
+                              std::to_string(sample_rate_hz) + " Hz is more than 1e9 samples");
+    const auto last = static_cast<long long>(samples);
     auto visit = [&](double t_s) {
         trajectory.evaluate(t_s, q.data(), qd.data(), qdd.data());
         for (std::size_t j = 0; j < n; ++j) {

@@ -179,6 +179,22 @@ TEST(ScenarioErrors, AMotionLongerThanTenMinutesIsRefused) {
                                          "scenario may describe)");
 }
 
+TEST(ScenarioErrors, AnOscillationFasterThan100HzIsRefused) {
+    const auto fast = scenario_file("fast_sine", kSinusoidHead + six_sinusoids("{amplitude_deg: 3, frequency_hz: 1.1e93}"));
+    EXPECT_EQ(load_error(fast), fast.string() +
+                                    ":10: trajectory.joints[0].frequency_hz: expected at most 100 Hz (the fastest "
+                                    "oscillation a scenario may ask of a joint)");
+    std::string chirp = kSinusoidHead;
+    chirp.replace(chirp.find("sinusoids"), 9, "chirp");
+    chirp.replace(chirp.find("  joints:"), 9, "  start_frequency_hz: 0.1\n  end_frequency_hz: 150\n  joints:");
+    std::string joints;
+    for (int j = 0; j < 6; ++j) joints += "    - {amplitude_deg: 2}\n";
+    const auto fast_chirp = scenario_file("fast_chirp", chirp + joints);
+    EXPECT_EQ(load_error(fast_chirp), fast_chirp.string() +
+                                          ":10: trajectory.end_frequency_hz: expected at most 100 Hz (the fastest "
+                                          "oscillation a scenario may ask of a joint)");
+}
+
 TEST(ScenarioErrors, RobotFileThatDoesNotExist) {
     const auto file = write_file(test_output_dir("errors") / "no_robot.yaml",
                                  "name: no_robot\nrobot:\n  urdf: nowhere.urdf\n  side_file: nowhere.yaml\n");

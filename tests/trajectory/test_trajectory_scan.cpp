@@ -37,5 +37,12 @@ TEST(TrajectoryScan, RefusesANonPositiveRate) {
     EXPECT_THROW(scan_trajectory(move, 0.0), TrajectoryError);
 }
 
+TEST(TrajectoryScan, RefusesMoreThanABillionSamples) {
+    // 2 s at 1e93 Hz (a fuzzed scenario's scan rate) does not fit a sample counter at all.
+    const JointSegmentTrajectory move({0.0}, {{{1.0}, 2.0}});
+    EXPECT_THROW(scan_trajectory(move, 1e93), TrajectoryError);
+    EXPECT_THROW(scan_trajectory(move, 5.1e8), TrajectoryError);  // 1.02e9 samples
+}
+
 }  // namespace
 }  // namespace estbench
