@@ -36,8 +36,6 @@ struct SimulateOptions {
 int run_simulate(const SimulateOptions& o) {
     if (!(std::isfinite(o.rate_hz) && o.rate_hz > 0.0))
         throw std::runtime_error("--rate must be a finite number of Hz > 0");
-    if (o.output.empty() && !o.summary && !o.plan)
-        throw std::runtime_error("nothing to do: give -o TRUTH.csv, --summary or --plan");
     if (!o.output.empty() && o.scenarios.size() != 1)
         throw std::runtime_error("-o takes one scenario; give several only with --summary");
 
@@ -83,7 +81,9 @@ int run_simulate(const SimulateOptions& o) {
 void register_simulate_command(CLI::App& app, CommandAction& action) {
     auto options = std::make_shared<SimulateOptions>();
     CLI::App* command = app.add_subcommand(
-        "simulate", "Simulate a scenario and write its ground truth (t, q, qd, qdd per joint)");
+        "simulate", "Simulate a scenario and write its ground truth (t, q, qd, qdd per joint); "
+                    "without -o, --summary or --plan, simulate each scenario and report its speed "
+                    "(x real time) and tracking error, writing nothing");
     command->add_option("scenario", options->scenarios, "Scenario file(s) (YAML)")->required();
     command->add_option("--rate", options->rate_hz,
                         "Truth report rate (Hz); rows at t = k / rate exactly")

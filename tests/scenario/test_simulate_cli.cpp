@@ -36,6 +36,16 @@ TEST(SimulateCommand, WritesTheTruthCsv) {
     EXPECT_EQ(read_text(again), text);
 }
 
+TEST(SimulateCommand, WithoutOutputsItSimulatesAndReportsTheSpeed) {
+    const auto dir = test::test_output_dir("simulate_cli_report");
+    const auto result = run_cli("simulate " + test::shipped_scenario("periodic_toy").string() + " --rate 100", dir);
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("simulated periodic_toy: 12.000 s at 100 Hz in "), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("x real time), 1201 reports"), std::string::npos) << result.output;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))  // run_cli's own capture only
+        EXPECT_EQ(entry.path().filename(), "cli_output.txt") << "wrote " << entry.path();
+}
+
 TEST(SimulateCommand, SummaryTabulatesEveryScenarioAndJoint) {
     const auto dir = test::test_output_dir("simulate_cli_summary");
     const auto result = run_cli("simulate --summary --rate 100 " + test::shipped_scenario("periodic_toy").string() +
