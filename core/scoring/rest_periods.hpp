@@ -16,6 +16,7 @@ namespace estbench {
 struct RestSettings {
     double speed_bound_rad_s = 1e-3;  // 0.057 deg/s: well below any commanded motion
     double min_duration_s = 0.2;      // shorter pauses (a sinusoid's turning point) are motion
+    bool operator==(const RestSettings&) const = default;
 };
 
 struct RestInterval {

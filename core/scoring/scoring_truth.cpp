@@ -28,9 +28,7 @@ ScoringTruth::ScoringTruth(const KinematicSeries& truth, const RestSettings& res
 
 std::vector<RestInterval> ScoringTruth::rest_intervals(std::size_t joint,
                                                        const RestSettings& settings) const {
-    if (settings.speed_bound_rad_s == rest_settings_.speed_bound_rad_s &&
-        settings.min_duration_s == rest_settings_.min_duration_s && joint < rest_.size())
-        return rest_[joint];
+    if (settings == rest_settings_ && joint < rest_.size()) return rest_[joint];
     return estbench::rest_intervals(series(), joint, settings);
 }
 
