@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
-#include <string>
 
 namespace estbench {
 
@@ -25,9 +25,12 @@ std::vector<JointExtremes> scan_trajectory(const ReferenceTrajectory& trajectory
     // count past it would not end in reasonable time, or not fit a long long at all.
     constexpr double max_samples = 1e9;
     const double samples = std::floor(duration_s * sample_rate_hz);
-    if (!(samples <= max_samples))
-        throw TrajectoryError("trajectory scan: " + std::to_string(duration_s) + " s at " +
-                              std::to_string(sample_rate_hz) + " Hz is more than 1e9 samples");
+    if (!(samples <= max_samples)) {
+        char text[128];  // %g: to_string would print 1e93 Hz as 94 digits
+        std::snprintf(text, sizeof text, "trajectory scan: %g s at %g Hz is more than 1e9 samples",
+                      duration_s, sample_rate_hz);
+        throw TrajectoryError(text);
+    }
     const auto last = static_cast<long long>(samples);
     auto visit = [&](double t_s) {
         trajectory.evaluate(t_s, q.data(), qd.data(), qdd.data());

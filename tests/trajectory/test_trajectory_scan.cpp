@@ -40,7 +40,12 @@ TEST(TrajectoryScan, RefusesANonPositiveRate) {
 TEST(TrajectoryScan, RefusesMoreThanABillionSamples) {
     // 2 s at 1e93 Hz (a fuzzed scenario's scan rate) does not fit a sample counter at all.
     const JointSegmentTrajectory move({0.0}, {{{1.0}, 2.0}});
-    EXPECT_THROW(scan_trajectory(move, 1e93), TrajectoryError);
+    try {
+        scan_trajectory(move, 1e93);
+        ADD_FAILURE() << "no error";
+    } catch (const TrajectoryError& e) {
+        EXPECT_STREQ(e.what(), "trajectory scan: 2 s at 1e+93 Hz is more than 1e9 samples");
+    }
     EXPECT_THROW(scan_trajectory(move, 5.1e8), TrajectoryError);  // 1.02e9 samples
 }
 
