@@ -85,11 +85,11 @@ std::string orientation_text(const std::array<double, 9>& r) {
 
 void read_cartesian_path(const ScenarioNode& waypoint, const std::string& name, const PathReadingContext& context,
                          MotionBuilder& builder) {
-    const RobotDescription& robot = context.robot;
+    const RobotDescription& robot = context.kinematics.robot();
     const ScenarioNode curve_node = waypoint.child("curve");
     if (waypoint.count_present({"q_deg", "q_rad", "named", "position_m", "offset_m"}) > 0)
         waypoint.fail("curve: replaces the target: give no q_deg, q_rad, named, position_m or offset_m with it");
-    const Pose hand = forward_kinematics(robot, builder.current_q_rad());
+    const Pose hand = context.kinematics.forward(builder.current_q_rad());
     const std::shared_ptr<const CartesianCurve> curve = read_curve(curve_node, hand.position_m);
 
     std::array<double, 9> orientation = hand.rotation;
@@ -110,7 +110,7 @@ void read_cartesian_path(const ScenarioNode& waypoint, const std::string& name, 
                           context.realism);
         poses.push_back(pose);
     }
-    const IkPathResult ik = inverse_kinematics_path(robot, poses, builder.current_q_rad());
+    const IkPathResult ik = context.kinematics.inverse_path(poses, builder.current_q_rad());
     if (ik.failed_knot) {
         const std::size_t k = *ik.failed_knot;
         curve_node.fail("the arm cannot follow the " + curve->kind() + ": no inverse-kinematics solution within "

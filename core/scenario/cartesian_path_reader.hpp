@@ -11,6 +11,7 @@
 #include "scenario/motion_builder.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_node.hpp"
+#include "sim/simulation.hpp"
 #include "trajectory/segment_timing.hpp"
 
 #include <string>
@@ -19,7 +20,7 @@
 namespace estbench {
 
 struct PathReadingContext {
-    const RobotDescription& robot;
+    ArmKinematics& kinematics;                 // the robot's, shared with the other waypoints
     const SegmentTimingPolicy& policy;         // speed fraction, acceleration limit, rounding
     const std::vector<double>& speed_limits_rad_s;
     const ScenarioRealismBounds& realism;

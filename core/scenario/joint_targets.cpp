@@ -52,9 +52,9 @@ void unwrap_continuous_joints(const RobotDescription& robot, const std::vector<d
     }
 }
 
-std::vector<double> cartesian_target(const ScenarioNode& node, const RobotDescription& robot,
+std::vector<double> cartesian_target(const ScenarioNode& node, ArmKinematics& kinematics,
                                      const std::vector<double>& previous_q_rad) {
-    const Pose previous = forward_kinematics(robot, previous_q_rad);
+    const Pose previous = kinematics.forward(previous_q_rad);
     Pose target = previous;
     const ScenarioNode position = node.child("position_m");
     const ScenarioNode offset = node.child("offset_m");
@@ -71,14 +71,14 @@ std::vector<double> cartesian_target(const ScenarioNode& node, const RobotDescri
     }
     const double tolerance_m = 1e-5;
     std::optional<std::vector<double>> solution =
-        inverse_kinematics(robot, target, previous_q_rad, true, tolerance_m);
+        kinematics.inverse(target, previous_q_rad, true, tolerance_m);
     if (!solution) {
         used.fail("the arm cannot reach end-effector position " +
                   format_list({target.position_m[0], target.position_m[1], target.position_m[2]}) +
                   " m with " + orientation_text + ": no inverse-kinematics solution within " +
                   "1e-05 m inside the joint limits, seeded from the previous target");
     }
-    unwrap_continuous_joints(robot, previous_q_rad, *solution);
+    unwrap_continuous_joints(kinematics.robot(), previous_q_rad, *solution);
     return *solution;
 }
 
@@ -113,8 +113,9 @@ void check_joint_ranges(const ScenarioNode& node, const RobotDescription& robot,
     }
 }
 
-std::vector<double> read_joint_target(const ScenarioNode& node, const RobotDescription& robot,
+std::vector<double> read_joint_target(const ScenarioNode& node, ArmKinematics& kinematics,
                                       const std::vector<double>& previous_q_rad) {
+    const RobotDescription& robot = kinematics.robot();
     const int kinds = node.count_present({"q_deg", "q_rad", "named", "position_m", "offset_m"});
     if (kinds == 0)
         node.fail("missing a target: give one of q_deg, q_rad, named, position_m, offset_m");
@@ -126,7 +127,7 @@ std::vector<double> read_joint_target(const ScenarioNode& node, const RobotDescr
     const std::size_t n = robot.joint_count();
     std::vector<double> q_rad;
     if (cartesian) {
-        q_rad = cartesian_target(node, robot, previous_q_rad);
+        q_rad = cartesian_target(node, kinematics, previous_q_rad);
         check_joint_ranges(node, robot, q_rad);
     } else if (node.child("named").present()) {
         q_rad = named_configuration(node.child("named"), robot);

@@ -11,6 +11,7 @@
 
 #include "robot/robot_description.hpp"
 #include "scenario/scenario_node.hpp"
+#include "sim/simulation.hpp"
 
 #include <array>
 #include <string>
@@ -26,8 +27,9 @@ namespace estbench {
 // IK seed and the reference for offset_m and for a kept orientation. Fails (ScenarioError) when
 // no target key or more than one is given, on a wrong type, a joint outside its range, or a pose
 // the arm cannot reach. Continuous joints reached by IK are unwrapped to the turn nearest the
-// previous target, so that no move spins a joint a needless full turn.
-std::vector<double> read_joint_target(const ScenarioNode& node, const RobotDescription& robot,
+// previous target, so that no move spins a joint a needless full turn. `kinematics` is the
+// robot's, shared by all the targets of a scenario.
+std::vector<double> read_joint_target(const ScenarioNode& node, ArmKinematics& kinematics,
                                       const std::vector<double>& previous_q_rad);
 
 // Whether `node` holds any target key.

@@ -53,7 +53,8 @@ TrajectoryReading read_oscillation_trajectory(const ScenarioNode& trajectory,
     std::vector<double> centre_q = default_configuration(robot);
     if (const ScenarioNode centre = trajectory.child("centre"); centre.present()) {
         centre.require_mapping({ESTBENCH_TARGET_KEYS});
-        centre_q = read_joint_target(centre, robot, centre_q);
+        ArmKinematics kinematics(robot);
+        centre_q = read_joint_target(centre, kinematics, centre_q);
     }
 
     FrequencySweep sweep = FrequencySweep::constant;

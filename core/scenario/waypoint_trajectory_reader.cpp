@@ -18,7 +18,6 @@ namespace estbench {
 
 namespace {
 
-
 std::vector<double> speed_limits_rad_s(const RobotDescription& robot) {
     std::vector<double> limits;
     for (const JointDescription& joint : robot.joints) limits.push_back(joint.velocity_limit_rad_s);
@@ -53,11 +52,12 @@ TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory, const
                             " has no speed limit, so move durations cannot be computed");
 
     // Where the motion starts.
+    ArmKinematics kinematics(robot);  // one set of models for every target and path
     std::vector<double> start_q = default_configuration(robot);
     if (const ScenarioNode start = trajectory.child("start"); start.present()) {
         start.require_mapping({ESTBENCH_TARGET_KEYS});
-        start_q = read_joint_target(start, robot, start_q);
-        check_above_floor(start, forward_kinematics(robot, start_q).position_m, "the start", realism);
+        start_q = read_joint_target(start, kinematics, start_q);
+        check_above_floor(start, kinematics.forward(start_q).position_m, "the start", realism);
     } else {
         check_joint_ranges(trajectory, robot, start_q);
     }
@@ -69,7 +69,7 @@ TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory, const
         const double dwell_s = dwell.as_non_negative_number();
         if (dwell_s > 0.0) builder.add_move("start_dwell", "dwell", dwell.where(), start_q, dwell_s);
     }
-    const PathReadingContext path_context{robot, policy, limits, realism};
+    const PathReadingContext path_context{kinematics, policy, limits, realism};
 
     const ScenarioNode waypoints = trajectory.required("waypoints");
     waypoints.require_list();
@@ -87,8 +87,8 @@ TrajectoryReading read_waypoint_trajectory(const ScenarioNode& trajectory, const
         if (labelled.child("curve").present()) {
             read_cartesian_path(labelled, name, path_context, builder);
         } else {
-            const std::vector<double> target_q = read_joint_target(labelled, robot, previous_q);
-            check_above_floor(labelled, forward_kinematics(robot, target_q).position_m, "the target", realism);
+            const std::vector<double> target_q = read_joint_target(labelled, kinematics, previous_q);
+            check_above_floor(labelled, kinematics.forward(target_q).position_m, "the target", realism);
             double duration_s = 0.0;
             if (const ScenarioNode given = labelled.child("duration_s"); given.present()) {
                 duration_s = given.as_positive_number();

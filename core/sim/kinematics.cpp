@@ -65,20 +65,17 @@ std::vector<double> clamp_to_limits(const RobotDescription& robot, std::vector<d
 
 Pose forward_kinematics(const RobotDescription& robot, const std::vector<double>& q_rad) {
     check_q(robot, q_rad, "forward_kinematics");
-    ArmModel model(robot, std::nullopt, false);
-    SimTK::State state = model.realize_topology();
-    return to_pose(pose_at(model, state, q_rad));
+    return ArmKinematics(robot).forward(q_rad);
 }
 
 std::vector<Pose> forward_kinematics_path(const RobotDescription& robot,
                                          const std::vector<std::vector<double>>& q_rad) {
-    ArmModel model(robot, std::nullopt, false);
-    SimTK::State state = model.realize_topology();
+    ArmKinematics kinematics(robot);
     std::vector<Pose> poses;
     poses.reserve(q_rad.size());
     for (const std::vector<double>& q : q_rad) {
         check_q(robot, q, "forward_kinematics_path");
-        poses.push_back(to_pose(pose_at(model, state, q)));
+        poses.push_back(kinematics.forward(q));
     }
     return poses;
 }
@@ -105,9 +102,9 @@ namespace {
 // solver serves every knot of a path, so the Simbody system is built once, not per knot.
 class IkSolver {
 public:
-    IkSolver(const RobotDescription& robot, bool match_orientation, double tolerance_m)
+    IkSolver(const RobotDescription& robot, bool match_orientation)
         : robot_(robot), model_(robot, std::nullopt, false), state_(model_.realize_topology()),
-          assembler_(model_.system()), match_orientation_(match_orientation), tolerance_m_(tolerance_m) {
+          assembler_(model_.system()), match_orientation_(match_orientation) {
         assembler_.setAccuracy(1e-12);
         markers_ = new SimTK::Markers();
         marker_ = markers_->addMarker("end_effector", model_.end_effector_body(), model_.end_effector_in_body().p());
@@ -134,7 +131,8 @@ public:
 
     // A solution started from `seed`, its continuous joints on the turn nearest `near`; nullopt
     // when the Assembler does not converge within the limits and the tolerances.
-    std::optional<std::vector<double>> solve_from(const std::vector<double>& seed, const std::vector<double>& near) {
+    std::optional<std::vector<double>> solve_from(const std::vector<double>& seed, const std::vector<double>& near,
+                                                  double tolerance_m) {
         const std::size_t n = robot_.joint_count();
         const std::vector<double> zero(n, 0.0);
         model_.set_state(state_, 0.0, seed.data(), zero.data());
@@ -154,7 +152,7 @@ public:
         const double position_error_m = (X.p() - target_.p()).norm();
         const double angle_error_rad = (~X.R() * target_.R()).convertRotationToAngleAxis()[0];
         constexpr double orientation_tolerance_rad = 1e-3;
-        if (position_error_m <= tolerance_m_ &&
+        if (position_error_m <= tolerance_m &&
             (!match_orientation_ || std::abs(angle_error_rad) <= orientation_tolerance_rad))
             return q;
         return std::nullopt;
@@ -171,7 +169,6 @@ private:
     SimTK::OrientationSensors::OSensorIx sensor_;
     SimTK::Transform target_;
     bool match_orientation_;
-    double tolerance_m_;
 };
 
 double largest_joint_change(const std::vector<double>& a, const std::vector<double>& b) {
@@ -184,7 +181,7 @@ double largest_joint_change(const std::vector<double>& a, const std::vector<doub
 // the one nearest the seed (largest joint change), so that consecutive targets stay on one
 // IK branch. A solution within 0.05 rad of the seed is taken at once: none can be nearer by much.
 std::optional<std::vector<double>> nearest_solution(IkSolver& solver, const RobotDescription& robot,
-                                                    const std::vector<double>& seed_q_rad) {
+                                                    const std::vector<double>& seed_q_rad, double tolerance_m) {
     const std::size_t n = robot.joint_count();
     std::vector<std::vector<double>> seeds{clamp_to_limits(robot, seed_q_rad)};
     if (robot.home_q_rad.size() == n) seeds.push_back(robot.home_q_rad);
@@ -196,7 +193,7 @@ std::optional<std::vector<double>> nearest_solution(IkSolver& solver, const Robo
     std::optional<std::vector<double>> best;
     double best_change = INFINITY;
     for (const std::vector<double>& seed : seeds) {
-        std::optional<std::vector<double>> q = solver.solve_from(seed, seed_q_rad);
+        std::optional<std::vector<double>> q = solver.solve_from(seed, seed_q_rad, tolerance_m);
         if (!q) continue;
         const double change = largest_joint_change(*q, seed_q_rad);
         if (change < best_change) {
@@ -210,27 +207,64 @@ std::optional<std::vector<double>> nearest_solution(IkSolver& solver, const Robo
 
 }  // namespace
 
-std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot, const Pose& target,
-                                                      const std::vector<double>& seed_q_rad,
-                                                      bool match_orientation, double tolerance_m) {
-    check_q(robot, seed_q_rad, "inverse_kinematics");
-    IkSolver solver(robot, match_orientation, tolerance_m);
-    solver.set_target(target);
-    return nearest_solution(solver, robot, seed_q_rad);
+// The models behind ArmKinematics, each built on first use: one for the forward kinematics,
+// and an Assembler for each kind of IK goal.
+struct ArmKinematics::Models {
+    struct Forward {
+        explicit Forward(const RobotDescription& robot) : model(robot, std::nullopt, false), state(model.realize_topology()) {}
+        ArmModel model;
+        SimTK::State state;
+    };
+
+    explicit Models(const RobotDescription& description) : robot(description) {}
+
+    Forward& forward() {
+        if (!forward_model) forward_model = std::make_unique<Forward>(robot);
+        return *forward_model;
+    }
+
+    IkSolver& solver(bool match_orientation) {
+        std::unique_ptr<IkSolver>& solver = match_orientation ? with_orientation : position_only;
+        if (!solver) solver = std::make_unique<IkSolver>(robot, match_orientation);
+        return *solver;
+    }
+
+    const RobotDescription robot;  // first: the models refer to it
+    std::unique_ptr<Forward> forward_model;
+    std::unique_ptr<IkSolver> with_orientation, position_only;
+};
+
+ArmKinematics::ArmKinematics(const RobotDescription& robot) : models_(std::make_unique<Models>(robot)) {}
+ArmKinematics::~ArmKinematics() = default;
+
+const RobotDescription& ArmKinematics::robot() const { return models_->robot; }
+
+Pose ArmKinematics::forward(const std::vector<double>& q_rad) {
+    check_q(models_->robot, q_rad, "forward_kinematics");
+    Models::Forward& forward = models_->forward();
+    return to_pose(pose_at(forward.model, forward.state, q_rad));
 }
 
-IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
-                                     const std::vector<double>& seed_q_rad, double tolerance_m) {
-    check_q(robot, seed_q_rad, "inverse_kinematics_path");
-    IkSolver solver(robot, true, tolerance_m);
+std::optional<std::vector<double>> ArmKinematics::inverse(const Pose& target, const std::vector<double>& seed_q_rad,
+                                                          bool match_orientation, double tolerance_m) {
+    check_q(models_->robot, seed_q_rad, "inverse_kinematics");
+    IkSolver& solver = models_->solver(match_orientation);
+    solver.set_target(target);
+    return nearest_solution(solver, models_->robot, seed_q_rad, tolerance_m);
+}
+
+IkPathResult ArmKinematics::inverse_path(const std::vector<Pose>& targets, const std::vector<double>& seed_q_rad,
+                                         double tolerance_m) {
+    check_q(models_->robot, seed_q_rad, "inverse_kinematics_path");
+    IkSolver& solver = models_->solver(true);
     IkPathResult result;
     std::vector<double> previous = seed_q_rad;
     for (std::size_t k = 0; k < targets.size(); ++k) {
         solver.set_target(targets[k]);
         // Knots are close together: the previous knot's solution is the natural start, and
         // the restarts are only a fallback.
-        std::optional<std::vector<double>> q = solver.solve_from(previous, previous);
-        if (!q) q = nearest_solution(solver, robot, previous);
+        std::optional<std::vector<double>> q = solver.solve_from(previous, previous, tolerance_m);
+        if (!q) q = nearest_solution(solver, models_->robot, previous, tolerance_m);
         if (!q) {
             result.failed_knot = k;
             return result;
@@ -239,6 +273,19 @@ IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::v
         previous = *q;
     }
     return result;
+}
+
+std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot, const Pose& target,
+                                                      const std::vector<double>& seed_q_rad,
+                                                      bool match_orientation, double tolerance_m) {
+    check_q(robot, seed_q_rad, "inverse_kinematics");
+    return ArmKinematics(robot).inverse(target, seed_q_rad, match_orientation, tolerance_m);
+}
+
+IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
+                                     const std::vector<double>& seed_q_rad, double tolerance_m) {
+    check_q(robot, seed_q_rad, "inverse_kinematics_path");
+    return ArmKinematics(robot).inverse_path(targets, seed_q_rad, tolerance_m);
 }
 
 }  // namespace estbench

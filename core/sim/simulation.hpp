@@ -7,6 +7,7 @@
 #include "trajectory/reference_trajectory.hpp"
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -136,6 +137,30 @@ struct IkPathResult {
 };
 IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
                                      const std::vector<double>& seed_q_rad, double tolerance_m = 1e-5);
+
+// The same forward and inverse kinematics on Simbody models built once for `robot`, for a
+// reader that asks many poses of one robot (a scenario's waypoints): building the model per
+// call cost more than the kinematics. Answers are those of the free functions above, bit for
+// bit, and they throw SimulationError as those do. Not shared between threads: it keeps the
+// state last set.
+class ArmKinematics {
+public:
+    explicit ArmKinematics(const RobotDescription& robot);
+    ~ArmKinematics();
+    ArmKinematics(const ArmKinematics&) = delete;
+    ArmKinematics& operator=(const ArmKinematics&) = delete;
+
+    const RobotDescription& robot() const;
+    Pose forward(const std::vector<double>& q_rad);
+    std::optional<std::vector<double>> inverse(const Pose& target, const std::vector<double>& seed_q_rad,
+                                               bool match_orientation = true, double tolerance_m = 1e-5);
+    IkPathResult inverse_path(const std::vector<Pose>& targets, const std::vector<double>& seed_q_rad,
+                              double tolerance_m = 1e-5);
+
+private:
+    struct Models;
+    std::unique_ptr<Models> models_;
+};
 
 // Joint torques (N·m) that hold the arm still at q_rad against gravity, with or without the
 // payload in the hand: used by tests and by the realism report.

@@ -2,6 +2,7 @@
 estbench_add_test(test_robot_description SOURCES test_robot_description.cpp LIBRARIES estbench_robot)
 estbench_add_test(test_forward_kinematics SOURCES test_forward_kinematics.cpp LIBRARIES estbench_sim Eigen3::Eigen)
 estbench_add_test(test_inverse_kinematics SOURCES test_inverse_kinematics.cpp LIBRARIES estbench_sim)
+estbench_add_test(test_arm_kinematics SOURCES test_arm_kinematics.cpp LIBRARIES estbench_sim)
 estbench_add_test(test_gravity_torques SOURCES test_gravity_torques.cpp LIBRARIES estbench_sim)
 estbench_add_test(test_chain_dynamics SOURCES test_chain_dynamics.cpp LIBRARIES estbench_sim estbench_trajectory Eigen3::Eigen)
 estbench_add_test(test_truth_acceleration SOURCES test_truth_acceleration.cpp LIBRARIES estbench_sim estbench_trajectory)
