@@ -65,6 +65,10 @@ for target in "${targets[@]}"; do
   [ "$target" = fuzz_scenario_yaml ] && timeout=60
   args=(-runs="$((runs / jobs))" -timeout="$timeout" -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1)
   [ "$max_time" != 0 ] && args+=(-max_total_time="$max_time")
+  # The scenario reader's cost per input spans 1 ms to 0.6 s (inverse kinematics with restarts,
+  # peaks sampled at 1 kHz over long motions), and its corpus drifts toward the slow inputs:
+  # libFuzzer's entropic schedule then weighs each input's energy by its speed (up to 30x).
+  [ "$target" = fuzz_scenario_yaml ] && args+=(-entropic_scale_per_exec_time=1)
   # With jobs, libFuzzer writes each job's log to fuzz-<job>.log in the working folder and
   # copies each into its own output when the job ends.
   [ "$jobs" -gt 1 ] && args+=(-jobs="$jobs" -workers="$jobs")

@@ -223,6 +223,37 @@ struct ArmKinematics::Models {
         return *forward_model;
     }
 
+    const ReachBall& reach() {
+        if (!reach_ball) {
+            Forward& f = forward();
+            const std::vector<double> zero(robot.joint_count(), 0.0);
+            // Points fixed in consecutive bodies: each pin's origin (where its F and M frames
+            // meet), then the end effector; joint 1's origin is fixed in the base.
+            const SimTK::Vec3 end_effector = pose_at(f.model, f.state, zero).p();
+            std::vector<SimTK::Vec3> points;
+            for (std::size_t j = 0; j < f.model.joint_count(); ++j) {
+                const SimTK::MobilizedBody::Pin& pin = f.model.joint(j);
+                points.push_back(pin.getBodyTransform(f.state) * pin.getOutboardFrame(f.state).p());
+            }
+            points.push_back(end_effector);
+            ReachBall ball;
+            for (int i = 0; i < 3; ++i) ball.centre_m[std::size_t(i)] = points.front()[i];
+            for (std::size_t k = 1; k < points.size(); ++k) ball.radius_m += (points[k] - points[k - 1]).norm();
+            reach_ball = ball;
+        }
+        return *reach_ball;
+    }
+
+    // No configuration puts the end effector within tolerance_m of the target (1e-9 m of margin
+    // for the rounding of the radius and of the solver's own forward-kinematics check).
+    bool beyond_reach(const Pose& target, double tolerance_m) {
+        const ReachBall& ball = reach();
+        const double distance_m = std::hypot(target.position_m[0] - ball.centre_m[0],
+                                             target.position_m[1] - ball.centre_m[1],
+                                             target.position_m[2] - ball.centre_m[2]);
+        return distance_m > ball.radius_m + tolerance_m + 1e-9;
+    }
+
     IkSolver& solver(bool match_orientation) {
         std::unique_ptr<IkSolver>& solver = match_orientation ? with_orientation : position_only;
         if (!solver) solver = std::make_unique<IkSolver>(robot, match_orientation);
@@ -232,12 +263,15 @@ struct ArmKinematics::Models {
     const RobotDescription robot;  // first: the models refer to it
     std::unique_ptr<Forward> forward_model;
     std::unique_ptr<IkSolver> with_orientation, position_only;
+    std::optional<ReachBall> reach_ball;
 };
 
 ArmKinematics::ArmKinematics(const RobotDescription& robot) : models_(std::make_unique<Models>(robot)) {}
 ArmKinematics::~ArmKinematics() = default;
 
 const RobotDescription& ArmKinematics::robot() const { return models_->robot; }
+
+const ArmKinematics::ReachBall& ArmKinematics::reach() { return models_->reach(); }
 
 Pose ArmKinematics::forward(const std::vector<double>& q_rad) {
     check_q(models_->robot, q_rad, "forward_kinematics");
@@ -248,6 +282,7 @@ Pose ArmKinematics::forward(const std::vector<double>& q_rad) {
 std::optional<std::vector<double>> ArmKinematics::inverse(const Pose& target, const std::vector<double>& seed_q_rad,
                                                           bool match_orientation, double tolerance_m) {
     check_q(models_->robot, seed_q_rad, "inverse_kinematics");
+    if (models_->beyond_reach(target, tolerance_m)) return std::nullopt;
     IkSolver& solver = models_->solver(match_orientation);
     solver.set_target(target);
     return nearest_solution(solver, models_->robot, seed_q_rad, tolerance_m);
@@ -260,6 +295,10 @@ IkPathResult ArmKinematics::inverse_path(const std::vector<Pose>& targets, const
     IkPathResult result;
     std::vector<double> previous = seed_q_rad;
     for (std::size_t k = 0; k < targets.size(); ++k) {
+        if (models_->beyond_reach(targets[k], tolerance_m)) {
+            result.failed_knot = k;
+            return result;
+        }
         solver.set_target(targets[k]);
         // Knots are close together: the previous knot's solution is the natural start, and
         // the restarts are only a fallback.

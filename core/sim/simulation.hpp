@@ -152,6 +152,15 @@ public:
 
     const RobotDescription& robot() const;
     Pose forward(const std::vector<double>& q_rad);
+    // A ball that holds every position the end effector can reach: centred on joint 1's
+    // origin (fixed in the base frame), its radius the sum of the chain's fixed distances, from
+    // each joint's origin to the next and from the last to the end effector. IK answers a target
+    // beyond it at once (no solution can exist there), without the Assembler's restarts.
+    struct ReachBall {
+        std::array<double, 3> centre_m{};
+        double radius_m = 0.0;
+    };
+    const ReachBall& reach();
     std::optional<std::vector<double>> inverse(const Pose& target, const std::vector<double>& seed_q_rad,
                                                bool match_orientation = true, double tolerance_m = 1e-5);
     IkPathResult inverse_path(const std::vector<Pose>& targets, const std::vector<double>& seed_q_rad,

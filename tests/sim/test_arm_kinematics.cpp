@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 namespace estbench {
 namespace {
 
@@ -65,6 +68,35 @@ TEST(ArmKinematics, PathMatchesFreshModelsAfterOtherCalls) {
     const IkPathResult fresh = inverse_kinematics_path(robot, poses, robot.home_q_rad);
     EXPECT_FALSE(reused.failed_knot.has_value());
     EXPECT_EQ(reused.q_rad, fresh.q_rad);
+}
+
+// Every configuration's end effector lies inside the reach ball (its radius is a sum of fixed
+// lengths, so it holds whatever the joint angles), and a target just outside has no solution.
+TEST(ArmKinematics, TheReachBallHoldsEveryConfiguration) {
+    const RobotDescription robot = testing::load_jaco();
+    ArmKinematics kinematics(robot);
+    const ArmKinematics::ReachBall ball = kinematics.reach();
+    EXPECT_GT(ball.radius_m, 0.5);  // the Jaco2 reaches 0.9 m from its shoulder
+    EXPECT_LT(ball.radius_m, 1.5);
+    std::mt19937_64 random(12);
+    std::uniform_real_distribution<double> angle_rad(0.0, 2.0 * M_PI);
+    double farthest_m = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+        std::vector<double> q(robot.joint_count());
+        for (double& a : q) a = angle_rad(random);  // limits ignored: the bound holds anyway
+        const Pose pose = kinematics.forward(q);
+        const double distance_m = std::hypot(pose.position_m[0] - ball.centre_m[0], pose.position_m[1] - ball.centre_m[1],
+                                             pose.position_m[2] - ball.centre_m[2]);
+        EXPECT_LE(distance_m, ball.radius_m + 1e-12);
+        farthest_m = std::max(farthest_m, distance_m);
+    }
+    EXPECT_GT(farthest_m, 0.8 * ball.radius_m);  // a bound, but not a loose one
+    Pose outside = kinematics.forward(robot.home_q_rad);
+    outside.position_m = {ball.centre_m[0], ball.centre_m[1], ball.centre_m[2] + ball.radius_m + 1e-3};
+    EXPECT_FALSE(kinematics.inverse(outside, robot.home_q_rad).has_value());
+    EXPECT_FALSE(kinematics.inverse(outside, robot.home_q_rad, false).has_value());
+    const IkPathResult path = kinematics.inverse_path({kinematics.forward(robot.home_q_rad), outside}, robot.home_q_rad);
+    EXPECT_EQ(path.failed_knot, std::optional<std::size_t>(1));
 }
 
 TEST(ArmKinematics, AWrongJointCountIsAnError) {
