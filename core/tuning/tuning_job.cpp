@@ -8,10 +8,12 @@
 #include "runner/child_process.hpp"
 #include "runner/matrix_plan.hpp"
 #include "runner/run_execution.hpp"
+#include "scoring/scoring_truth.hpp"
 #include "tuning/optimizer.hpp"
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -226,8 +228,18 @@ int run_tuning_job(const TuningContext& context, const TuningJob& job,
     for (const HeldOutRun& r : runs)
         if (!std::filesystem::exists(run_folder::run_result_file(context.tuning_dir, r.run.run_id)))
             by_log[{r.run.cell, r.run.seed}].push_back(&r);
+    // Each scenario's truth prepared for scoring once, for all its held-out runs (as a cell's
+    // worker does); if it cannot be, every run reports the error itself.
+    std::map<std::size_t, std::optional<ScoringTruth>> scoring_truths;
     for (const auto& [key, log_runs] : by_log) {
         const std::size_t s = key.first;
+        std::optional<ScoringTruth>& scoring_truth = scoring_truths[s];
+        if (!scoring_truth) {
+            try {
+                scoring_truth.emplace(context.truths[s]);
+            } catch (const std::exception&) {
+            }
+        }
         PositionLog log;
         std::string measure_error;
         try {
@@ -248,8 +260,10 @@ int run_tuning_job(const TuningContext& context, const TuningJob& job,
                 configuration.parameter_values = r->parameter_values;
                 configuration.params = r->run.params;
                 configuration.causal = info.is_causal;
-                const RunInputs inputs{r->run, configuration, context.truths[s], log, sensor,
-                                       matrix.scoring, TimeWindow{}, context.tuning_dir};
+                const RunInputs inputs{r->run,         configuration, context.truths[s],
+                                       log,            sensor,        matrix.scoring,
+                                       TimeWindow{},   context.tuning_dir,
+                                       scoring_truth ? &*scoring_truth : nullptr};
                 rows = execute_run(inputs);
             }
             write_run_result(context.tuning_dir, r->run, rows);
