@@ -64,8 +64,7 @@ std::vector<double> clamp_to_limits(const RobotDescription& robot, std::vector<d
 }  // namespace
 
 Pose forward_kinematics(const RobotDescription& robot, const std::vector<double>& q_rad) {
-    check_q(robot, q_rad, "forward_kinematics");
-    return ArmKinematics(robot).forward(q_rad);
+    return ArmKinematics(robot).forward(q_rad);  // checks q_rad
 }
 
 std::vector<Pose> forward_kinematics_path(const RobotDescription& robot,
@@ -317,13 +316,11 @@ IkPathResult ArmKinematics::inverse_path(const std::vector<Pose>& targets, const
 std::optional<std::vector<double>> inverse_kinematics(const RobotDescription& robot, const Pose& target,
                                                       const std::vector<double>& seed_q_rad,
                                                       bool match_orientation, double tolerance_m) {
-    check_q(robot, seed_q_rad, "inverse_kinematics");
     return ArmKinematics(robot).inverse(target, seed_q_rad, match_orientation, tolerance_m);
 }
 
 IkPathResult inverse_kinematics_path(const RobotDescription& robot, const std::vector<Pose>& targets,
                                      const std::vector<double>& seed_q_rad, double tolerance_m) {
-    check_q(robot, seed_q_rad, "inverse_kinematics_path");
     return ArmKinematics(robot).inverse_path(targets, seed_q_rad, tolerance_m);
 }
 
