@@ -3,12 +3,16 @@
 // paper's uniform noise (d = 0.026 rad), and backward-difference estimates of it.
 //
 //   measure/<rate_hz>            measure(): noise, Jaco2 quantization, drops (p = 0.01)
-//   score/<rate_hz>              score_estimates() on estimates at the truth's report times
+//   prepare_truth                ScoringTruth: the interpolator's checks, the joint-major
+//                                copy and the rest intervals (once per scenario in a matrix)
+//   score/<rate_hz>              score_estimates() on estimates at the truth's report times,
+//                                with the truth prepared once, as a matrix's runs share it
 //   score_jittered/<rate_hz>     the same with timestamp jitter of 0.2 sample periods (the
 //                                truth is interpolated at every estimate's time)
 //
 // Run: build/bin/benchmarks/scoring_benchmarks (the usual Google Benchmark flags apply).
 #include "scoring/scores.hpp"
+#include "scoring/scoring_truth.hpp"
 #include "sensor/sensor_model.hpp"
 
 #include <benchmark/benchmark.h>
@@ -48,6 +52,11 @@ const KinematicSeries& truth() {
         return s;
     }();
     return series;
+}
+
+const ScoringTruth& prepared_truth() {
+    static const ScoringTruth prepared(truth());
+    return prepared;
 }
 
 SensorModel paper_sensor(double jitter_s) {
@@ -96,7 +105,8 @@ void score_run(benchmark::State& state, double jitter_periods) {
     const KinematicSeries estimates = backward_differences(log);
     ScoringOptions options;
     options.warmup_samples = 2;
-    for (auto _ : state) benchmark::DoNotOptimize(score_estimates(truth(), estimates, options));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(score_estimates(prepared_truth(), estimates, options));
     state.counters["samples"] = static_cast<double>(log.sample_count());
 }
 
@@ -107,12 +117,18 @@ void score_jittered(benchmark::State& state) {
     score_run(state, 0.2);
 }
 
+void prepare_truth(benchmark::State& state) {
+    for (auto _ : state) benchmark::DoNotOptimize(ScoringTruth(truth()));
+    state.SetLabel("15 s, 6 joints, 10 kHz");
+}
+
 void rates(benchmark::internal::Benchmark* b) {
     for (int rate : {50, 100, 500, 1000, 10000}) b->Arg(rate);
     b->Unit(benchmark::kMillisecond);
 }
 
 BENCHMARK(measure_run)->Name("measure")->Apply(rates);
+BENCHMARK(prepare_truth)->Unit(benchmark::kMillisecond);
 BENCHMARK(score_on_report_times)->Name("score")->Apply(rates);
 BENCHMARK(score_jittered)->Name("score_jittered")->Apply(rates);
 

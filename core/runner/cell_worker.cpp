@@ -179,12 +179,16 @@ int run_cell(const CellJob& job, int report_fd) {
         measure_error = std::string("measuring the cell's log failed: ") + e.what();
     }
 
-    // The truth's interpolator, checked and built once for the cell's runs rather than in each
-    // run's process. If it cannot be built, every run reports the error itself, as before.
-    std::optional<ScoringTruth> scoring_truth;
-    try {
-        scoring_truth.emplace(job.truth);
-    } catch (const std::exception&) {
+    // The truth prepared for scoring once for the cell's runs (by the runner, for all of the
+    // scenario's cells) rather than in each run's process. If it cannot be built, every run
+    // reports the error itself.
+    std::optional<ScoringTruth> own_scoring_truth;
+    const ScoringTruth* scoring_truth = job.scoring_truth;
+    if (scoring_truth == nullptr) {
+        try {
+            scoring_truth = &own_scoring_truth.emplace(job.truth);
+        } catch (const std::exception&) {
+        }
     }
 
     const KeepRule& keep = plan.matrix.keep;
@@ -205,7 +209,7 @@ int run_cell(const CellJob& job, int report_fd) {
         } else {
             const RunInputs inputs{run,    configuration,    job.truth, log,
                                    sensor, plan.matrix.scoring, window, job.output_dir,
-                                   scoring_truth ? &*scoring_truth : nullptr};
+                                   scoring_truth};
             const auto deadline = std::chrono::steady_clock::now() +
                                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_s));

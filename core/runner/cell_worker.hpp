@@ -17,12 +17,17 @@
 
 namespace estbench {
 
+class ScoringTruth;
+
 struct CellJob {
     const MatrixPlan& plan;
     std::size_t cell = 0;
     std::vector<std::size_t> runs;  // indices into plan.runs, all of this cell, pending
     const KinematicSeries& truth;
     std::filesystem::path output_dir;
+    // `truth` prepared for scoring by the runner, shared by every cell of the scenario (null:
+    // the cell's worker prepares it, or each run reports why it cannot be).
+    const ScoringTruth* scoring_truth = nullptr;
 };
 
 // The limits of one run's worker process: the matrix's limits.memory_mib and cpu_time_s.

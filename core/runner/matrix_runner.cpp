@@ -22,6 +22,7 @@
 #include "runner/run_settings.hpp"
 #include "runner/temporary_files.hpp"
 #include "runner/truth_cache.hpp"
+#include "scoring/scoring_truth.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -32,6 +33,7 @@
 #include <fstream>
 #include <list>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -154,6 +156,10 @@ struct TruthState {
     KinematicSeries truth;
     std::string error;
     fs::path cache_file;
+    // The truth prepared for scoring, built at the scenario's first cell and shared by all of
+    // them through fork (each cell built its own copy before); null if it cannot be built.
+    std::unique_ptr<ScoringTruth> scoring;
+    bool scoring_tried = false;
 };
 
 // The parent's side of the run: which work remains, the worker processes, progress.
@@ -292,8 +298,15 @@ private:
     }
 
     void start_cell(std::size_t cell) {
-        const TruthState& truth = truths_[plan_.cells[cell].scenario];
-        const CellJob job{plan_, cell, pending_by_cell_[cell], truth.truth, dir_};
+        TruthState& truth = truths_[plan_.cells[cell].scenario];
+        if (!truth.scoring_tried) {
+            truth.scoring_tried = true;
+            try {
+                truth.scoring = std::make_unique<ScoringTruth>(truth.truth);
+            } catch (const std::exception&) {  // each run then reports why
+            }
+        }
+        const CellJob job{plan_, cell, pending_by_cell_[cell], truth.truth, dir_, truth.scoring.get()};
         Running r{ChildProcess::start([job](int fd) { return run_cell(job, fd); }, open_fds()),
                   false, cell, {}};
         running_.push_back(std::move(r));

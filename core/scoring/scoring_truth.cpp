@@ -19,10 +19,18 @@ TruthInterpolator checked_interpolator(const KinematicSeries& truth) {
 ScoringTruth::ScoringTruth(const KinematicSeries& truth, const RestSettings& rest)
     : interpolator_(checked_interpolator(truth)),
       joints_(interpolator_.joint_count()),
-      q_(truth.position_rad.data.data()),
-      qd_(truth.velocity_rad_s.data.data()),
-      qdd_(truth.acceleration_rad_s2.data.data()),
+      reports_(interpolator_.report_count()),
+      columns_(3 * joints_ * reports_),
       rest_settings_(rest) {
+    const JointMatrix* matrices[] = {&truth.position_rad, &truth.velocity_rad_s,
+                                     &truth.acceleration_rad_s2};
+    for (int r = 0; r < 3; ++r) {
+        const double* rows = matrices[r]->data.data();
+        for (std::size_t j = 0; j < joints_; ++j) {
+            double* out = columns_.data() + (static_cast<std::size_t>(r) * joints_ + j) * reports_;
+            for (std::size_t i = 0; i < reports_; ++i) out[i] = rows[i * joints_ + j];
+        }
+    }
     for (std::size_t j = 0; j < joints_; ++j) rest_.push_back(estbench::rest_intervals(truth, j, rest));
 }
 

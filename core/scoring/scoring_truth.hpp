@@ -1,8 +1,11 @@
-// A truth series as the scoring reads it: its interpolator, the row-major q, qd, qdd read in
-// place, and each joint's rest intervals. No copy: a 15 s, 10 kHz, 6-joint truth is 20 MB,
-// whose fresh pages cost more than scoring a 10 kHz estimate on a virtual machine. Built once
-// per cell and shared by its runs: the rest intervals scan the whole truth (6% of a matrix's
-// CPU when every run did it).
+// A truth series as the scoring reads it: its interpolator, q, qd and qdd copied joint by joint
+// (each joint's column contiguous), and each joint's rest intervals. The delay search reads one
+// joint at a time along the reports: from the row-major series every cache line it loads held
+// all six joints, six times the memory traffic, and a 256-estimate block of 12 series filled
+// the 512 KiB L2. The copy is 20 MB for a 15 s, 10 kHz, 6-joint truth, whose fresh pages cost
+// more than scoring a 10 kHz estimate on a virtual machine: a matrix builds it once per
+// scenario in the parent process, whose cell workers and runs share it (as they share the
+// rest intervals, which scan the whole truth: 6% of a matrix's CPU when every run did it).
 #pragma once
 
 #include "scoring/rest_periods.hpp"
@@ -35,11 +38,17 @@ public:
 
     // (q, qd, qdd) of `joint` at report i: derivative_order 0, 1, 2.
     double knot(std::size_t joint, std::size_t report, int derivative_order) const {
-        return matrix(derivative_order)[report * joints_ + joint];
+        return column(joint, derivative_order)[report];
     }
     IntervalData interval(std::size_t joint, std::size_t interval) const {
-        const std::size_t a = interval * joints_ + joint, b = a + joints_;
-        return {q_[a], q_[b] - q_[a], qd_[a], qdd_[a], qd_[b], qdd_[b]};
+        const double* q = column(joint, 0) + interval;
+        const double* qd = column(joint, 1) + interval;
+        const double* qdd = column(joint, 2) + interval;
+        return {q[0], q[1] - q[0], qd[0], qdd[0], qd[1], qdd[1]};
+    }
+    // The joint's q, qd or qdd (derivative_order 0, 1, 2) at every report, contiguous.
+    const double* column(std::size_t joint, int derivative_order) const {
+        return columns_.data() + (static_cast<std::size_t>(derivative_order) * joints_ + joint) * reports_;
     }
 
     // The joint's rest intervals under `settings`: those found at construction when the
@@ -47,15 +56,10 @@ public:
     std::vector<RestInterval> rest_intervals(std::size_t joint, const RestSettings& settings) const;
 
 private:
-    const double* matrix(int derivative_order) const {
-        return derivative_order == 0 ? q_ : derivative_order == 1 ? qd_ : qdd_;
-    }
-
     TruthInterpolator interpolator_;
     std::size_t joints_;
-    const double* q_;
-    const double* qd_;
-    const double* qdd_;
+    std::size_t reports_;
+    std::vector<double> columns_;  // [derivative order][joint][report]
     RestSettings rest_settings_;
     std::vector<std::vector<RestInterval>> rest_;  // per joint
 };

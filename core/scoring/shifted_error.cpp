@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace estbench {
@@ -35,21 +36,59 @@ template <bool WithDerivatives>
 // add() calls; the grid's weights are one set per series.
 using Lanes = double __attribute__((vector_size(16)));
 
-Lanes apply(const HermiteWeights& w, const IntervalData& d0, const IntervalData& d1) {
-    const Lanes q{d0.q, d1.q}, q_difference{d0.q_difference, d1.q_difference};
-    const Lanes v0{d0.v0, d1.v0}, a0{d0.a0, d1.a0}, v1{d0.v1, d1.v1}, a1{d0.a1, d1.a1};
-    return w.base * q + w.q_difference * q_difference + w.velocity_start * v0 +
-           w.acceleration_start * a0 + w.velocity_end * v1 + w.acceleration_end * a1;
+// A series' weights, each in both lanes (broadcast once per sweep rather than per pair).
+struct LaneWeights {
+    Lanes base, q_difference, velocity_start, acceleration_start, velocity_end, acceleration_end;
+    explicit LaneWeights(const HermiteWeights& w)
+        : base{w.base, w.base},
+          q_difference{w.q_difference, w.q_difference},
+          velocity_start{w.velocity_start, w.velocity_start},
+          acceleration_start{w.acceleration_start, w.acceleration_start},
+          velocity_end{w.velocity_end, w.velocity_end},
+          acceleration_end{w.acceleration_end, w.acceleration_end} {}
+};
+
+// Two intervals' data, one interval per lane.
+struct IntervalPair {
+    Lanes q, q_difference, v0, a0, v1, a1;
+};
+
+// Intervals i0 and i1 of a joint from its columns.
+IntervalPair interval_pair(const double* q, const double* qd, const double* qdd, std::size_t i0,
+                           std::size_t i1) {
+    return {Lanes{q[i0], q[i1]},           Lanes{q[i0 + 1] - q[i0], q[i1 + 1] - q[i1]},
+            Lanes{qd[i0], qd[i1]},         Lanes{qdd[i0], qdd[i1]},
+            Lanes{qd[i0 + 1], qd[i1 + 1]}, Lanes{qdd[i0 + 1], qdd[i1 + 1]}};
+}
+
+Lanes load_two(const double* p) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// Intervals i and i + 1 (consecutive estimates on consecutive reports): six vector loads. The
+// q differences are the very subtractions interval_pair() does, two at a time.
+IntervalPair adjacent_intervals(const double* q, const double* qd, const double* qdd,
+                                std::size_t i) {
+    const Lanes q0 = load_two(q + i);
+    return {q0, load_two(q + i + 1) - q0, load_two(qd + i), load_two(qdd + i),
+            load_two(qd + i + 1), load_two(qdd + i + 1)};
+}
+
+// IntervalData::apply's operations, in its order, in both lanes.
+Lanes apply(const LaneWeights& w, const IntervalPair& d) {
+    return w.base * d.q + w.q_difference * d.q_difference + w.velocity_start * d.v0 +
+           w.acceleration_start * d.a0 + w.velocity_end * d.v1 + w.acceleration_end * d.a1;
 }
 
 template <bool WithDerivatives>
-[[gnu::always_inline]] inline void add_two(Sums& sums, double estimate0, double estimate1,
-                                           const IntervalData& d0, const IntervalData& d1,
-                                           const HermiteWeights& w0, const HermiteWeights& w1) {
-    const Lanes error = Lanes{estimate0, estimate1} - apply(w0, d0, d1);
+[[gnu::always_inline]] inline void add_two(Sums& sums, Lanes estimates, const IntervalPair& d,
+                                           const LaneWeights& w0, const LaneWeights& w1) {
+    const Lanes error = estimates - apply(w0, d);
     const Lanes squared = error * error;
     if constexpr (WithDerivatives) {
-        const Lanes rate = apply(w1, d0, d1);
+        const Lanes rate = apply(w1, d);
         const Lanes slope = error * rate, curvature = rate * rate;
         sums.squared += squared[0];
         sums.slope += slope[0];
@@ -164,6 +203,11 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         shift.w1 = WithDerivatives ? hermite_weights(shift.s, h, series[n].derivative_order + 1)
                                    : shift.w0;
     }
+    std::vector<LaneWeights> lane_w0, lane_w1;
+    for (const GridShift& shift : shifts) {
+        lane_w0.emplace_back(shift.w0);
+        lane_w1.emplace_back(shift.w1);
+    }
     const auto last_interval = static_cast<std::int64_t>(dense.report_count()) - 2;
     std::int64_t reports[kBlock];
     for (std::size_t k0 = 0; k0 < instants.count; k0 += kBlock) {
@@ -175,15 +219,22 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         for (std::size_t n = 0; n < series.size(); ++n) {
             const ShiftedSeries& one = series[n];
             const GridShift& shift = shifts[n];
+            const LaneWeights& w0 = lane_w0[n];
+            const LaneWeights& w1 = lane_w1[n];
+            const double* q = truth.column(one.joint, 0);
+            const double* qd = truth.column(one.joint, 1);
+            const double* qdd = truth.column(one.joint, 2);
             Sums own = sums[n];
             std::size_t k = k0;
             for (; k + 1 < k1; k += 2) {  // pairs inside the truth's intervals
                 const std::int64_t i0 = reports[k - k0] + shift.m, i1 = reports[k + 1 - k0] + shift.m;
                 if (!(i0 >= 0 && i1 <= last_interval)) break;  // reports increase: i0 < i1
-                add_two<WithDerivatives>(own, one.estimates.at(k), one.estimates.at(k + 1),
-                                         truth.interval(one.joint, static_cast<std::size_t>(i0)),
-                                         truth.interval(one.joint, static_cast<std::size_t>(i1)),
-                                         shift.w0, shift.w1);
+                const auto first = static_cast<std::size_t>(i0);
+                const IntervalPair data =
+                    i1 == i0 + 1 ? adjacent_intervals(q, qd, qdd, first)
+                                 : interval_pair(q, qd, qdd, first, static_cast<std::size_t>(i1));
+                add_two<WithDerivatives>(own, Lanes{one.estimates.at(k), one.estimates.at(k + 1)},
+                                         data, w0, w1);
             }
             for (; k < k1; ++k) {  // the rest of the block (its ends, or near the truth's ends)
                 const std::int64_t i = reports[k - k0] + shift.m;

@@ -55,5 +55,31 @@ TEST(ScorePreparedTruth, SharedPreparedTruthGivesTheSameScoresAsTheRawTruth) {
     }
 }
 
+// The joint-major copy the delay search reads holds the row-major series' values exactly.
+TEST(ScorePreparedTruth, ColumnsAndIntervalsHoldTheSeriesValues) {
+    const KinematicSeries truth = testing::sine_truth(testing::six_sines(), 1000.0, 0.5);
+    const ScoringTruth prepared(truth);
+    const JointMatrix* matrices[] = {&truth.position_rad, &truth.velocity_rad_s,
+                                     &truth.acceleration_rad_s2};
+    const std::size_t reports = truth.time_s.size();
+    for (std::size_t j = 0; j < prepared.joint_count(); ++j) {
+        for (int r = 0; r < 3; ++r)
+            for (std::size_t i = 0; i < reports; ++i) {
+                expect_same(prepared.column(j, r)[i], matrices[r]->at(i, j), "column");
+                expect_same(prepared.knot(j, i, r), matrices[r]->at(i, j), "knot");
+            }
+        for (std::size_t i = 0; i + 1 < reports; ++i) {
+            const IntervalData d = prepared.interval(j, i);
+            expect_same(d.q, truth.position_rad.at(i, j), "q");
+            expect_same(d.q_difference, truth.position_rad.at(i + 1, j) - truth.position_rad.at(i, j),
+                        "q difference");
+            expect_same(d.v0, truth.velocity_rad_s.at(i, j), "v0");
+            expect_same(d.a0, truth.acceleration_rad_s2.at(i, j), "a0");
+            expect_same(d.v1, truth.velocity_rad_s.at(i + 1, j), "v1");
+            expect_same(d.a1, truth.acceleration_rad_s2.at(i + 1, j), "a1");
+        }
+    }
+}
+
 }  // namespace
 }  // namespace estbench
