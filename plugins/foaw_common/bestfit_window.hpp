@@ -45,6 +45,7 @@
 // arithmetic without contraction into fused multiply-adds (-ffp-contract=off).
 #pragma once
 
+#include "foaw_common/band_lanes.hpp"
 #include "foaw_common/sample_history.hpp"
 #include "foaw_common/support_chain.hpp"
 #include "foaw_common/window_choice.hpp"
@@ -52,6 +53,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <vector>
 
 namespace estbench::foaw {
 
@@ -62,20 +65,30 @@ class LeastSquaresSums {
 public:
     // Adds sample i (tau = -dt_i, xi = x_{k-i} - x_k) and returns window i's slope.
     double add(double tau, double xi, std::size_t i) {
+        accumulate(tau, xi, i);
+        slope_ = numerator() / denominator();
+        return slope_;
+    }
+    // add() in two parts, for a caller that divides two windows' slopes at once: the sums,
+    // then the slope numerator() / denominator() handed back by set_slope().
+    void accumulate(double tau, double xi, std::size_t i) {
         sum_t_ += tau;
         sum_tt_ += tau * tau;
         sum_x_ += xi;
         sum_tx_ += tau * xi;
         n_ = static_cast<double>(i + 1);
-        slope_ = (n_ * sum_tx_ - sum_t_ * sum_x_) / (n_ * sum_tt_ - sum_t_ * sum_t_);
-        return slope_;
     }
-    // The least-squares line at t_k.
-    double intercept() const { return (sum_x_ - slope_ * sum_t_) / n_; }
+    double numerator() const { return n_ * sum_tx_ - sum_t_ * sum_x_; }
+    double denominator() const { return n_ * sum_tt_ - sum_t_ * sum_t_; }
+    void set_slope(double slope) { slope_ = slope; }
+    // The least-squares line at t_k: intercept_numerator() / count().
+    double intercept() const { return intercept_numerator() / n_; }
+    double intercept_numerator() const { return sum_x_ - slope_ * sum_t_; }
+    double count() const { return n_; }
     // The same within 2 ulps, by a multiplication with 1 / n (computed off the critical path):
     // the slope's and the intercept's divisions in a row were ~20 % of a hull window's time,
     // and the hull test only needs the intercept to within its margin (see above).
-    double intercept_near(double inverse_n) const { return (sum_x_ - slope_ * sum_t_) * inverse_n; }
+    double intercept_near(double inverse_n) const { return intercept_numerator() * inverse_n; }
 
 private:
     double sum_t_ = 0.0, sum_tt_ = 0.0, sum_x_ = 0.0, sum_tx_ = 0.0;
@@ -112,11 +125,14 @@ inline WindowChoice bestfit_plain(const SeriesWindow& w, BandTest test, double b
     return choice;
 }
 
-// The hulls the incremental algorithm builds at each sample; kept between calls to reuse
-// their memory.
+// The hulls the incremental algorithm builds at each sample, and the plainly tested windows'
+// lines; kept between calls to reuse their memory.
 struct BestFitScratch {
     SupportChain upper;  // points (dt_j, xi_j)
     SupportChain lower;  // points (dt_j, -xi_j)
+    // Per plainly tested window i (index i): xi_i = x_{k-i} - x_k, and the line's slope and
+    // intercept with the numerators and denominators they are divided from.
+    std::vector<double> xi, slope, intercept, numerator, denominator;
 };
 
 // The O(n log n) algorithm: same window, same slope as bestfit_plain for every input. Windows
@@ -125,6 +141,75 @@ struct BestFitScratch {
 // sample the test covers and grow by one point per window. (Tests pass plain_windows = 1 to
 // run the hulls on every window.)
 inline constexpr std::size_t kPlainWindows = 16;
+
+// lanes::Lanes{a[i], a[i + 1]} / lanes::Lanes{b[i], b[i + 1]} into out, for i = from..last.
+inline void divide_pairs(const double* a, const double* b, double* out, std::size_t from,
+                         std::size_t last) {
+    std::size_t i = from;
+    for (; i + 1 <= last; i += 2) {
+        const lanes::Lanes q = lanes::load(a + i) / lanes::load(b + i);
+        std::memcpy(out + i, &q, sizeof q);
+    }
+    if (i == last) out[i] = a[i] / b[i];
+}
+
+// Windows 1..last by the plain test, as bestfit_plain does, with the same expressions for
+// every quantity (so the same choice), in three passes: the running sums of every window, then
+// all slopes and intercepts two per vector division (independent of one another, so they
+// pipeline instead of waiting on the divider window after window), then the band tests in
+// order, two residuals per step (band_lanes.hpp). A window after the first failure had its
+// line computed for nothing: cheap next to the latency it saves. Returns false at the first
+// window that fails (`choice` then holds the last one that passed); otherwise `sums` holds
+// window `last` and its slope.
+inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band,
+                               std::size_t last, BestFitScratch& scratch,
+                               LeastSquaresSums& sums, WindowChoice& choice) {
+    const bool anchored = test == BandTest::anchored_at_newest;
+    const double x_newest = w.value[0];
+    for (std::vector<double>* v : {&scratch.xi, &scratch.slope, &scratch.intercept,
+                                   &scratch.numerator, &scratch.denominator})
+        v->resize(last + 1);
+    double* xi = scratch.xi.data();
+    for (std::size_t j = 0; j <= last; ++j) xi[j] = w.value[j] - x_newest;
+    choice.slope = sums.add(-w.dt[1], xi[1], 1);  // window 1 always passes
+    choice.intervals = 1;
+    if (last < 2) return true;
+
+    LeastSquaresSums running = sums;
+    double* numerator = scratch.numerator.data();
+    double* denominator = scratch.denominator.data();
+    for (std::size_t i = 2; i <= last; ++i) {
+        running.accumulate(-w.dt[i], xi[i], i);
+        numerator[i] = running.numerator();
+        denominator[i] = running.denominator();
+    }
+    double* slope = scratch.slope.data();
+    divide_pairs(numerator, denominator, slope, 2, last);
+    double* intercept = scratch.intercept.data();
+    if (!anchored) {
+        // The intercepts' numerators and counts, along the same running sums again.
+        LeastSquaresSums again = sums;
+        for (std::size_t i = 2; i <= last; ++i) {
+            again.accumulate(-w.dt[i], xi[i], i);
+            again.set_slope(slope[i]);
+            numerator[i] = again.intercept_numerator();
+            denominator[i] = again.count();
+        }
+        divide_pairs(numerator, denominator, intercept, 2, last);
+    }
+    for (std::size_t i = 2; i <= last; ++i) {
+        const bool passes =
+            anchored ? lanes::anchored_residuals_within(w.value, w.dt, slope[i], i, band)
+                     : lanes::least_squares_residuals_within(xi, w.dt, slope[i], intercept[i], i,
+                                                             band);
+        if (!passes) return false;
+        choice.slope = slope[i];
+        choice.intervals = static_cast<std::uint32_t>(i);
+    }
+    running.set_slope(slope[last]);
+    sums = running;
+    return true;
+}
 
 inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,
                                         BestFitScratch& scratch,
@@ -135,55 +220,48 @@ inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, do
     const bool anchored = test == BandTest::anchored_at_newest;
     const double x_newest = w.value[0];
     const double position_scale = anchored ? 2.0 * std::fabs(x_newest) : 0.0;
-    std::size_t next_point = anchored ? 1 : 0;  // the next sample j to add to the hulls
-    double spread = 0.0;  // Y = max |xi_j| over the points in the hulls
     LeastSquaresSums sums;
     WindowChoice choice;
-    for (std::size_t i = 1; i <= w.intervals; ++i) {
+    const std::size_t plain_last = std::min(w.intervals, std::max<std::size_t>(plain_windows, 1));
+    if (!plain_windows_pass(w, test, band, plain_last, scratch, sums, choice)) return choice;
+    if (plain_last == w.intervals) return choice;
+    scratch.upper.clear();
+    scratch.lower.clear();
+    scratch.upper.reserve(w.intervals + 1);
+    scratch.lower.reserve(w.intervals + 1);
+    std::size_t next_point = anchored ? 1 : 0;  // the next sample j to add to the hulls
+    double spread = 0.0;  // Y = max |xi_j| over the points in the hulls
+    for (std::size_t i = plain_last + 1; i <= w.intervals; ++i) {  // i >= 2
         const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
-        if (i >= 2) {
-            bool passes;
-            if (i <= plain_windows) {
-                passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
-                                  : least_squares_line_passes(w, slope, sums.intercept(), i, band);
-            } else {
-                // The hulls decide with an intercept within 2 ulps of the plain test's (2 u |a_i|,
-                // inside the margin's share for |a_i|); a near-tie gets the exact one.
-                const double intercept =
-                    anchored ? 0.0 : sums.intercept_near(1.0 / static_cast<double>(i + 1));
-                if (i == std::max<std::size_t>(plain_windows, 1) + 1) {
-                    scratch.upper.clear();
-                    scratch.lower.clear();
-                    scratch.upper.reserve(w.intervals + 1);
-                    scratch.lower.reserve(w.intervals + 1);
-                }
-                // The hulls hold the samples the test of window i covers: j = 0..i, or 1..i-1.
-                const std::size_t newest_tested = anchored ? i - 1 : i;
-                for (; next_point <= newest_tested; ++next_point) {
-                    const double x = w.dt[next_point];
-                    const double y = w.value[next_point] - x_newest;
-                    scratch.upper.add(x, y);
-                    scratch.lower.add(x, -y);
-                    spread = std::max(spread, std::fabs(y));
-                }
-                const double highest = scratch.upper.max_value(slope) - intercept;
-                const double lowest = -scratch.lower.max_value(-slope) - intercept;
-                const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
-                                     std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
-                const double margin =
-                    kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
-                if (highest <= band - margin && lowest >= -band + margin) {
-                    passes = true;
-                } else if (highest > band + margin || lowest < -band - margin) {
-                    passes = false;
-                } else {  // a near-tie, or not finite: the plain test decides
-                    ++choice.exact_checks;
-                    passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
-                                      : least_squares_line_passes(w, slope, sums.intercept(), i, band);
-                }
-            }
-            if (!passes) break;
+        // The hulls decide with an intercept within 2 ulps of the plain test's (2 u |a_i|,
+        // inside the margin's share for |a_i|); a near-tie gets the exact one.
+        const double intercept =
+            anchored ? 0.0 : sums.intercept_near(1.0 / static_cast<double>(i + 1));
+        // The hulls hold the samples the test of window i covers: j = 0..i, or 1..i-1.
+        const std::size_t newest_tested = anchored ? i - 1 : i;
+        for (; next_point <= newest_tested; ++next_point) {
+            const double x = w.dt[next_point];
+            const double y = w.value[next_point] - x_newest;
+            scratch.upper.add(x, y);
+            scratch.lower.add(x, -y);
+            spread = std::max(spread, std::fabs(y));
         }
+        const double highest = scratch.upper.max_value(slope) - intercept;
+        const double lowest = -scratch.lower.max_value(-slope) - intercept;
+        const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
+                             std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
+        const double margin = kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
+        bool passes;
+        if (highest <= band - margin && lowest >= -band + margin) {
+            passes = true;
+        } else if (highest > band + margin || lowest < -band - margin) {
+            passes = false;
+        } else {  // a near-tie, or not finite: the plain test decides
+            ++choice.exact_checks;
+            passes = anchored ? anchored_line_passes(w.value, w.dt, slope, i, band)
+                              : least_squares_line_passes(w, slope, sums.intercept(), i, band);
+        }
+        if (!passes) break;
         choice.slope = slope;
         choice.intervals = static_cast<std::uint32_t>(i);
     }
