@@ -35,7 +35,28 @@ std::string number_text(double value) {
 // The first value that breaks the host's promise to its callers: finite estimates within
 // their physical bounds (plugin_host/output_bounds.hpp), non-negative variances within the
 // squares of those bounds.
+// Every value within its bound (|v| <= bound, which is false for NaN and infinities) and every
+// variance >= 0: the one test each sample takes; find_invalid then says which value failed.
+bool all_valid(const EstimateView& view) {
+    constexpr double p = kMaxAbsPositionRad, w = kMaxAbsVelocityRadS, a = kMaxAbsAccelerationRadS2;
+    const auto within = [](std::span<const double> values, double bound) {
+        bool ok = true;
+        for (double v : values) ok &= std::fabs(v) <= bound;
+        return ok;
+    };
+    const auto variance_within = [](std::span<const double> values, double bound) {
+        bool ok = true;
+        for (double v : values) ok &= (v >= 0.0) & (v <= bound);
+        return ok;
+    };
+    return within(view.position_rad, p) & within(view.velocity_rad_s, w) &
+           within(view.acceleration_rad_s2, a) & variance_within(view.position_variance, p * p) &
+           variance_within(view.velocity_variance, w * w) &
+           variance_within(view.acceleration_variance, a * a);
+}
+
 std::optional<RunFailure> find_invalid(const EstimateView& view, std::size_t sample, double time_s) {
+    if (all_valid(view)) return std::nullopt;
     struct Block {
         const char* quantity;
         std::span<const double> values;

@@ -20,12 +20,12 @@ ScoringTruth::ScoringTruth(const KinematicSeries& truth, const RestSettings& res
     : interpolator_(checked_interpolator(truth)),
       joints_(interpolator_.joint_count()),
       reports_(interpolator_.report_count()),
+      rows_{truth.position_rad.data.data(), truth.velocity_rad_s.data.data(),
+            truth.acceleration_rad_s2.data.data()},
       columns_(3 * joints_ * reports_),
       rest_settings_(rest) {
-    const JointMatrix* matrices[] = {&truth.position_rad, &truth.velocity_rad_s,
-                                     &truth.acceleration_rad_s2};
     for (int r = 0; r < 3; ++r) {
-        const double* rows = matrices[r]->data.data();
+        const double* rows = rows_[r];
         for (std::size_t j = 0; j < joints_; ++j) {
             double* out = columns_.data() + (static_cast<std::size_t>(r) * joints_ + j) * reports_;
             for (std::size_t i = 0; i < reports_; ++i) out[i] = rows[i * joints_ + j];

@@ -36,9 +36,10 @@ public:
     const KinematicSeries& series() const { return interpolator_.truth(); }
     std::size_t joint_count() const { return interpolator_.joint_count(); }
 
-    // (q, qd, qdd) of `joint` at report i: derivative_order 0, 1, 2.
+    // (q, qd, qdd) of `joint` at report i: derivative_order 0, 1, 2, read from the row-major
+    // series: the coarse delay grid reads every joint at one report at a time.
     double knot(std::size_t joint, std::size_t report, int derivative_order) const {
-        return column(joint, derivative_order)[report];
+        return rows_[derivative_order][report * joints_ + joint];
     }
     IntervalData interval(std::size_t joint, std::size_t interval) const {
         const double* q = column(joint, 0) + interval;
@@ -59,6 +60,7 @@ private:
     TruthInterpolator interpolator_;
     std::size_t joints_;
     std::size_t reports_;
+    const double* rows_[3];        // the series' q, qd, qdd, row-major
     std::vector<double> columns_;  // [derivative order][joint][report]
     RestSettings rest_settings_;
     std::vector<std::vector<RestInterval>> rest_;  // per joint

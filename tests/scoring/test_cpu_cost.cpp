@@ -70,5 +70,29 @@ TEST(CpuCost, PercentileFunctionAndBadInputs) {
     EXPECT_THROW(percentile(nan, 50.0), std::invalid_argument);
 }
 
+// The selection the summary uses gives what a full sort gives, on ties and on any order.
+TEST(CpuCost, SelectionEqualsASortedCopy) {
+    std::mt19937_64 rng(3);
+    for (std::size_t n : {1u, 2u, 3u, 99u, 100u, 101u, 1000u, 4097u}) {
+        std::vector<double> values(n);
+        for (double& v : values) v = static_cast<double>(rng() % 50);  // many ties
+        std::vector<double> sorted = values;
+        std::sort(sorted.begin(), sorted.end());
+        for (double p : {0.0, 1.0, 50.0, 63.7, 99.0, 100.0}) {
+            const double h = static_cast<double>(n - 1) * p / 100.0;
+            const auto below = static_cast<std::size_t>(std::floor(h));
+            const double expected =
+                below + 1 >= n ? sorted[below]
+                               : sorted[below] + (h - static_cast<double>(below)) *
+                                                     (sorted[below + 1] - sorted[below]);
+            EXPECT_EQ(percentile(values, p), expected) << "n = " << n << ", p = " << p;
+        }
+        const CpuCostSummary s = summarize_cpu_cost(values, 1);
+        EXPECT_EQ(s.median_ns_per_update, percentile(sorted, 50.0));
+        EXPECT_EQ(s.p99_ns_per_update, percentile(sorted, 99.0));
+        EXPECT_EQ(s.max_ns_per_update, sorted.back());
+    }
+}
+
 }  // namespace
 }  // namespace estbench
