@@ -13,3 +13,7 @@ target_link_libraries(estbench_scoring PUBLIC estbench_series estbench_truth_int
 target_compile_options(estbench_scoring PRIVATE -Wall -Wextra
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 set_property(GLOBAL APPEND PROPERTY ESTBENCH_CLI_LIBRARIES estbench_scoring)
+# The delay sweeps' 32-byte vectors cross no function boundary (always_inline), so GCC's note
+# that AVX passes them differently from the baseline does not apply.
+set_source_files_properties(shifted_error.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>")

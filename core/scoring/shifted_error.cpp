@@ -29,77 +29,151 @@ template <bool WithDerivatives>
     }
 }
 
-// Two estimates of one series at a time, in the two lanes of a vector (GCC/Clang vector
-// extensions: SSE2 on x86-64): each lane does the very operations of add() on its own
-// estimate, in the same order, so every lane's value is add()'s to the bit; the sums then
-// take lane 0 before lane 1, the order add() would. Half the arithmetic instructions of two
-// add() calls; the grid's weights are one set per series.
-using Lanes = double __attribute__((vector_size(16)));
+// Four estimates of one series at a time, in the lanes of a 32-byte vector (GCC/Clang vector
+// extensions): one AVX register where the CPU has AVX2 (grid_quads), two SSE2 halves
+// otherwise. Each lane does the very operations of add() on its own estimate, in the same
+// order (no fused multiply-adds: -ffp-contract=off, and the AVX2 code is compiled without
+// FMA), so every lane's value is add()'s to the bit; the sums then take lanes 0, 1, 2, 3 in
+// turn, the order add() would. The weights are one set per series, broadcast once per sweep.
+using Lanes = double __attribute__((vector_size(32)));
+// Functions taking or returning Lanes are inlined into their callers (always_inline), so the
+// baseline's and AVX's different ways of passing 32-byte vectors never meet (-Wno-psabi).
 
-// A series' weights, each in both lanes (broadcast once per sweep rather than per pair).
 struct LaneWeights {
     Lanes base, q_difference, velocity_start, acceleration_start, velocity_end, acceleration_end;
-    explicit LaneWeights(const HermiteWeights& w)
-        : base{w.base, w.base},
-          q_difference{w.q_difference, w.q_difference},
-          velocity_start{w.velocity_start, w.velocity_start},
-          acceleration_start{w.acceleration_start, w.acceleration_start},
-          velocity_end{w.velocity_end, w.velocity_end},
-          acceleration_end{w.acceleration_end, w.acceleration_end} {}
 };
 
-// Two intervals' data, one interval per lane.
-struct IntervalPair {
+LaneWeights broadcast(const HermiteWeights& w) {
+    LaneWeights out;
+    out.base = Lanes{w.base, w.base, w.base, w.base};
+    out.q_difference = Lanes{w.q_difference, w.q_difference, w.q_difference, w.q_difference};
+    out.velocity_start = Lanes{w.velocity_start, w.velocity_start, w.velocity_start, w.velocity_start};
+    out.acceleration_start = Lanes{w.acceleration_start, w.acceleration_start,
+                                   w.acceleration_start, w.acceleration_start};
+    out.velocity_end = Lanes{w.velocity_end, w.velocity_end, w.velocity_end, w.velocity_end};
+    out.acceleration_end = Lanes{w.acceleration_end, w.acceleration_end, w.acceleration_end,
+                                 w.acceleration_end};
+    return out;
+}
+
+// Four intervals' data, one interval per lane.
+struct IntervalLanes {
     Lanes q, q_difference, v0, a0, v1, a1;
 };
 
-// Intervals i0 and i1 of a joint from its columns.
-IntervalPair interval_pair(const double* q, const double* qd, const double* qdd, std::size_t i0,
-                           std::size_t i1) {
-    return {Lanes{q[i0], q[i1]},           Lanes{q[i0 + 1] - q[i0], q[i1 + 1] - q[i1]},
-            Lanes{qd[i0], qd[i1]},         Lanes{qdd[i0], qdd[i1]},
-            Lanes{qd[i0 + 1], qd[i1 + 1]}, Lanes{qdd[i0 + 1], qdd[i1 + 1]}};
-}
-
-Lanes load_two(const double* p) {
+[[gnu::always_inline]] inline Lanes load_lanes(const double* p) {
     Lanes v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
 
-// Intervals i and i + 1 (consecutive estimates on consecutive reports): six vector loads. The
-// q differences are the very subtractions interval_pair() does, two at a time.
-IntervalPair adjacent_intervals(const double* q, const double* qd, const double* qdd,
-                                std::size_t i) {
-    const Lanes q0 = load_two(q + i);
-    return {q0, load_two(q + i + 1) - q0, load_two(qd + i), load_two(qdd + i),
-            load_two(qd + i + 1), load_two(qdd + i + 1)};
+// Intervals i .. i + 3 (consecutive estimates on consecutive reports): six vector loads; the
+// q differences are the very subtractions ScoringTruth::interval() does, four at a time.
+[[gnu::always_inline]] inline IntervalLanes adjacent_intervals(const double* q, const double* qd,
+                                                               const double* qdd, std::size_t i) {
+    const Lanes q0 = load_lanes(q + i);
+    return {q0, load_lanes(q + i + 1) - q0, load_lanes(qd + i), load_lanes(qdd + i),
+            load_lanes(qd + i + 1), load_lanes(qdd + i + 1)};
 }
 
-// IntervalData::apply's operations, in its order, in both lanes.
-Lanes apply(const LaneWeights& w, const IntervalPair& d) {
+// Any four intervals i[0..3].
+[[gnu::always_inline]] inline IntervalLanes gathered_intervals(const double* q, const double* qd,
+                                                               const double* qdd,
+                                                               const std::size_t* i) {
+    const auto at = [i](const double* p, std::size_t offset) {
+        return Lanes{p[i[0] + offset], p[i[1] + offset], p[i[2] + offset], p[i[3] + offset]};
+    };
+    const Lanes q0 = at(q, 0);
+    return {q0, at(q, 1) - q0, at(qd, 0), at(qdd, 0), at(qd, 1), at(qdd, 1)};
+}
+
+// IntervalData::apply's operations, in its order, in every lane.
+[[gnu::always_inline]] inline Lanes apply(const LaneWeights& w, const IntervalLanes& d) {
     return w.base * d.q + w.q_difference * d.q_difference + w.velocity_start * d.v0 +
            w.acceleration_start * d.a0 + w.velocity_end * d.v1 + w.acceleration_end * d.a1;
 }
 
+// One series over a block's estimates, four at a time while all four lie inside the truth's
+// intervals; returns how many estimates it summed (the caller does the rest one by one).
+struct GridRun {
+    const double* q;
+    const double* qd;
+    const double* qdd;
+    const std::int64_t* reports;  // the block's report indices
+    std::size_t count;            // estimates in the block
+    std::int64_t shift;           // m: whole report steps of the shift
+    std::int64_t last_interval;
+    const double* estimates;      // the block's first estimate
+    std::size_t stride;
+    const LaneWeights* w0;
+    const LaneWeights* w1;
+};
+
 template <bool WithDerivatives>
-[[gnu::always_inline]] inline void add_two(Sums& sums, Lanes estimates, const IntervalPair& d,
-                                           const LaneWeights& w0, const LaneWeights& w1) {
-    const Lanes error = estimates - apply(w0, d);
-    const Lanes squared = error * error;
-    if constexpr (WithDerivatives) {
-        const Lanes rate = apply(w1, d);
-        const Lanes slope = error * rate, curvature = rate * rate;
-        sums.squared += squared[0];
-        sums.slope += slope[0];
-        sums.curvature += curvature[0];
-        sums.squared += squared[1];
-        sums.slope += slope[1];
-        sums.curvature += curvature[1];
-    } else {
-        sums.squared += squared[0];
-        sums.squared += squared[1];
+[[gnu::always_inline]] inline std::size_t grid_quads_body(Sums& sums, const GridRun& run) {
+    Sums own = sums;
+    std::size_t k = 0;
+    for (; k + 3 < run.count; k += 4) {
+        std::int64_t i[4];
+        for (int l = 0; l < 4; ++l) i[l] = run.reports[k + l] + run.shift;
+        if (!(i[0] >= 0 && i[3] <= run.last_interval)) break;  // reports increase
+        const std::size_t at[4] = {static_cast<std::size_t>(i[0]), static_cast<std::size_t>(i[1]),
+                                   static_cast<std::size_t>(i[2]), static_cast<std::size_t>(i[3])};
+        const IntervalLanes data = i[3] == i[0] + 3
+                                       ? adjacent_intervals(run.q, run.qd, run.qdd, at[0])
+                                       : gathered_intervals(run.q, run.qd, run.qdd, at);
+        const double* e = run.estimates + k * run.stride;
+        const Lanes estimate{e[0], e[run.stride], e[2 * run.stride], e[3 * run.stride]};
+        const Lanes error = estimate - apply(*run.w0, data);
+        const Lanes squared = error * error;
+        if constexpr (WithDerivatives) {
+            const Lanes rate = apply(*run.w1, data);
+            const Lanes slope = error * rate, curvature = rate * rate;
+            for (int l = 0; l < 4; ++l) {
+                own.squared += squared[l];
+                own.slope += slope[l];
+                own.curvature += curvature[l];
+            }
+        } else {
+            for (int l = 0; l < 4; ++l) own.squared += squared[l];
+        }
     }
+    sums = own;
+    return k;
+}
+
+// The same code for AVX2 and for the x86-64 baseline (SSE2), and a switch for the tests that
+// compare the two. Elsewhere only the portable version exists.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ESTBENCH_SWEEP_AVX2 1
+template <bool WithDerivatives>
+__attribute__((target("avx2"), noinline)) std::size_t grid_quads_avx2(Sums& sums, const GridRun& run) {
+    return grid_quads_body<WithDerivatives>(sums, run);
+}
+#endif
+
+template <bool WithDerivatives>
+__attribute__((noinline)) std::size_t grid_quads_baseline(Sums& sums, const GridRun& run) {
+    return grid_quads_body<WithDerivatives>(sums, run);
+}
+
+bool avx2_available() {
+#ifdef ESTBENCH_SWEEP_AVX2
+    static const bool available = __builtin_cpu_supports("avx2");
+    return available;
+#else
+    return false;
+#endif
+}
+
+bool g_avx2_allowed = true;
+
+template <bool WithDerivatives>
+std::size_t grid_quads(Sums& sums, const GridRun& run) {
+#ifdef ESTBENCH_SWEEP_AVX2
+    if (g_avx2_allowed && avx2_available()) return grid_quads_avx2<WithDerivatives>(sums, run);
+#endif
+    return grid_quads_baseline<WithDerivatives>(sums, run);
 }
 
 // Any instant: locate it and build its own weights. Sums by value: a sweep's sums then stay
@@ -205,8 +279,8 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
     }
     std::vector<LaneWeights> lane_w0, lane_w1;
     for (const GridShift& shift : shifts) {
-        lane_w0.emplace_back(shift.w0);
-        lane_w1.emplace_back(shift.w1);
+        lane_w0.push_back(broadcast(shift.w0));
+        lane_w1.push_back(broadcast(shift.w1));
     }
     const auto last_interval = static_cast<std::int64_t>(dense.report_count()) - 2;
     std::int64_t reports[kBlock];
@@ -219,23 +293,19 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         for (std::size_t n = 0; n < series.size(); ++n) {
             const ShiftedSeries& one = series[n];
             const GridShift& shift = shifts[n];
-            const LaneWeights& w0 = lane_w0[n];
-            const LaneWeights& w1 = lane_w1[n];
-            const double* q = truth.column(one.joint, 0);
-            const double* qd = truth.column(one.joint, 1);
-            const double* qdd = truth.column(one.joint, 2);
+            const GridRun run{truth.column(one.joint, 0),
+                              truth.column(one.joint, 1),
+                              truth.column(one.joint, 2),
+                              reports,
+                              k1 - k0,
+                              shift.m,
+                              last_interval,
+                              one.estimates.values + k0 * one.estimates.stride,
+                              one.estimates.stride,
+                              &lane_w0[n],
+                              &lane_w1[n]};
             Sums own = sums[n];
-            std::size_t k = k0;
-            for (; k + 1 < k1; k += 2) {  // pairs inside the truth's intervals
-                const std::int64_t i0 = reports[k - k0] + shift.m, i1 = reports[k + 1 - k0] + shift.m;
-                if (!(i0 >= 0 && i1 <= last_interval)) break;  // reports increase: i0 < i1
-                const auto first = static_cast<std::size_t>(i0);
-                const IntervalPair data =
-                    i1 == i0 + 1 ? adjacent_intervals(q, qd, qdd, first)
-                                 : interval_pair(q, qd, qdd, first, static_cast<std::size_t>(i1));
-                add_two<WithDerivatives>(own, Lanes{one.estimates.at(k), one.estimates.at(k + 1)},
-                                         data, w0, w1);
-            }
+            std::size_t k = k0 + grid_quads<WithDerivatives>(own, run);
             for (; k < k1; ++k) {  // the rest of the block (its ends, or near the truth's ends)
                 const std::int64_t i = reports[k - k0] + shift.m;
                 if (i >= 0 && i <= last_interval) {
@@ -256,6 +326,14 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
 }
 
 }  // namespace
+
+bool allow_avx2_sweeps(bool allowed) {
+    const bool before = g_avx2_allowed;
+    g_avx2_allowed = allowed;
+    return before;
+}
+
+bool avx2_sweeps_available() { return avx2_available(); }
 
 void shifted_errors(const ScoringTruth& truth, const EstimateInstants& instants,
                     std::span<const ShiftedSeries> series, bool with_derivatives,

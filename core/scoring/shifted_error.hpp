@@ -59,6 +59,12 @@ void shifted_errors(const ScoringTruth& truth, const EstimateInstants& instants,
                     std::span<const ShiftedSeries> series, bool with_derivatives,
                     std::span<ShiftedError> out);
 
+// The sweeps on a report grid use AVX2 where the CPU has it, the x86-64 baseline otherwise,
+// with the same results to the bit. For the tests that check so: whether AVX2 is available,
+// and a switch to forbid it (returns the previous setting; not thread-safe).
+bool avx2_sweeps_available();
+bool allow_avx2_sweeps(bool allowed);
+
 ShiftedError shifted_error(const ScoringTruth& truth, const EstimateInstants& instants,
                            const ShiftedSeries& series, bool with_derivatives);
 

@@ -8,4 +8,5 @@ estbench_add_test(scoring_tests
     test_cpu_cost.cpp
     test_warmup_start.cpp
     test_rest_periods.cpp
+    test_shifted_error.cpp
   LIBRARIES estbench_scoring estbench_sensor)
