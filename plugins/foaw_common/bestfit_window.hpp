@@ -142,33 +142,20 @@ struct BestFitScratch {
 // run the hulls on every window.)
 inline constexpr std::size_t kPlainWindows = 16;
 
-// lanes::Lanes{a[i], a[i + 1]} / lanes::Lanes{b[i], b[i + 1]} into out, for i = from..last.
-inline void divide_pairs(const double* a, const double* b, double* out, std::size_t from,
-                         std::size_t last) {
-    std::size_t i = from;
-    for (; i + 1 <= last; i += 2) {
-        const lanes::Lanes q = lanes::load(a + i) / lanes::load(b + i);
-        std::memcpy(out + i, &q, sizeof q);
-    }
-    if (i == last) out[i] = a[i] / b[i];
-}
-
 // Windows 1..last by the plain test, as bestfit_plain does, with the same expressions for
 // every quantity (so the same choice), in three passes: the running sums of every window, then
-// all slopes and intercepts two per vector division (independent of one another, so they
+// all slopes and intercepts four per vector division (independent of one another, so they
 // pipeline instead of waiting on the divider window after window), then the band tests in
-// order, two residuals per step (band_lanes.hpp). A window after the first failure had its
+// order, four residuals per step (band_lanes.hpp). A window after the first failure had its
 // line computed for nothing: cheap next to the latency it saves. Returns false at the first
 // window that fails (`choice` then holds the last one that passed); otherwise `sums` holds
-// window `last` and its slope.
-inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band,
-                               std::size_t last, BestFitScratch& scratch,
-                               LeastSquaresSums& sums, WindowChoice& choice) {
+// window `last` and its slope. Compiled twice, for AVX2 and for the baseline (below).
+ESTBENCH_LANES_INLINE bool plain_windows_pass_body(const SeriesWindow& w, BandTest test,
+                                                   double band, std::size_t last,
+                                                   BestFitScratch& scratch,
+                                                   LeastSquaresSums& sums, WindowChoice& choice) {
     const bool anchored = test == BandTest::anchored_at_newest;
     const double x_newest = w.value[0];
-    for (std::vector<double>* v : {&scratch.xi, &scratch.slope, &scratch.intercept,
-                                   &scratch.numerator, &scratch.denominator})
-        v->resize(last + 1);
     double* xi = scratch.xi.data();
     for (std::size_t j = 0; j <= last; ++j) xi[j] = w.value[j] - x_newest;
     choice.slope = sums.add(-w.dt[1], xi[1], 1);  // window 1 always passes
@@ -184,7 +171,7 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
         denominator[i] = running.denominator();
     }
     double* slope = scratch.slope.data();
-    divide_pairs(numerator, denominator, slope, 2, last);
+    lanes::divide(numerator, denominator, slope, 2, last);
     double* intercept = scratch.intercept.data();
     if (!anchored) {
         // The intercepts' numerators and counts, along the same running sums again.
@@ -195,7 +182,7 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
             numerator[i] = again.intercept_numerator();
             denominator[i] = again.count();
         }
-        divide_pairs(numerator, denominator, intercept, 2, last);
+        lanes::divide(numerator, denominator, intercept, 2, last);
     }
     for (std::size_t i = 2; i <= last; ++i) {
         const bool passes =
@@ -209,6 +196,35 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
     running.set_slope(slope[last]);
     sums = running;
     return true;
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+[[gnu::target("avx2"), gnu::noinline]] inline bool plain_windows_pass_avx2(
+    const SeriesWindow& w, BandTest test, double band, std::size_t last, BestFitScratch& scratch,
+    LeastSquaresSums& sums, WindowChoice& choice) {
+    return plain_windows_pass_body(w, test, band, last, scratch, sums, choice);
+}
+#endif
+
+[[gnu::noinline]] inline bool plain_windows_pass_baseline(const SeriesWindow& w, BandTest test,
+                                                          double band, std::size_t last,
+                                                          BestFitScratch& scratch,
+                                                          LeastSquaresSums& sums,
+                                                          WindowChoice& choice) {
+    return plain_windows_pass_body(w, test, band, last, scratch, sums, choice);
+}
+
+inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band,
+                               std::size_t last, BestFitScratch& scratch, LeastSquaresSums& sums,
+                               WindowChoice& choice) {
+    for (std::vector<double>* v : {&scratch.xi, &scratch.slope, &scratch.intercept,
+                                   &scratch.numerator, &scratch.denominator})
+        if (v->size() < last + 1) v->resize(last + 1);
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (lanes::use_avx2())
+        return plain_windows_pass_avx2(w, test, band, last, scratch, sums, choice);
+#endif
+    return plain_windows_pass_baseline(w, test, band, last, scratch, sums, choice);
 }
 
 inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,

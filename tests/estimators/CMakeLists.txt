@@ -31,6 +31,7 @@ estbench_add_test(test_estimator_foaw_window SOURCES test_foaw_window.cpp
   LIBRARIES estbench_plugin_host)
 add_dependencies(test_estimator_foaw_window ${estimator_plugin_targets})
 target_include_directories(test_estimator_foaw_window PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+target_compile_options(test_estimator_foaw_window PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 # The FOAW tests compare the plain and incremental end-fit bit for bit: same arithmetic rules
 # as the plugins (no fused multiply-adds).

@@ -240,16 +240,22 @@ std::uint64_t expect_bestfit_identical(const std::vector<double>& times,
         const Window w(newest_first, dt);
         for (BandTest test : {BandTest::least_squares_line, BandTest::anchored_at_newest}) {
             const WindowChoice plain = bestfit_plain(w.view(cap), test, d);
-            // Hulls from window 2 on, and as the plugin runs it (plain up to window 16).
-            for (std::size_t plain_windows : {std::size_t{1}, kPlainWindows}) {
+            // Hulls from window 2 on, and as the plugin runs it (plain up to window 16, with
+            // AVX2 when the CPU has it, and with the baseline instructions).
+            for (std::size_t plain_windows : {std::size_t{1}, kPlainWindows, kPlainWindows + 100}) {
+              for (bool avx2 : {false, true}) {
+                if (avx2 && !lanes::avx2_available()) continue;
+                lanes::avx2_allowed = avx2;
                 const WindowChoice fast =
                     bestfit_incremental(w.view(cap), test, d, scratch, plain_windows);
+                lanes::avx2_allowed = true;
                 EXPECT_EQ(plain.intervals, fast.intervals)
                     << "k = " << k << ", test " << int(test) << ", plain up to " << plain_windows;
                 // Bit for bit (EXPECT_EQ on doubles is ==; the slope is never NaN here).
                 EXPECT_EQ(plain.slope, fast.slope) << "k = " << k << ", test " << int(test);
                 if (plain.intervals != fast.intervals) return exact_checks;
                 exact_checks += fast.exact_checks;
+              }
             }
         }
     }
