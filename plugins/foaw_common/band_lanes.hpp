@@ -1,6 +1,6 @@
-// The plain band tests of a FOAW window, four samples per step in the lanes of a 32-byte vector
-// (GCC/Clang vector extensions: one AVX register where the caller is compiled for AVX2, two
-// SSE2 halves otherwise). Each lane computes the plain test's residual by the same operations
+// Vector lanes for the FOAW window finders: four doubles in a 32-byte vector (GCC/Clang vector
+// extensions: one AVX register where the caller is compiled for AVX2, two SSE2 halves
+// otherwise), and the plain band tests of a window four samples per step. Each lane computes the plain test's residual by the same operations
 // in the same order and compares |r| <= d as within_band() does (|r| by clearing the sign bit,
 // as std::fabs; a NaN residual fails), so a window passes here exactly when it passes the plain
 // loop. Unlike the loops, a window's residuals are all computed: no early exit inside a window
@@ -30,11 +30,14 @@ ESTBENCH_LANES_INLINE Lanes load(const double* p) {
 ESTBENCH_LANES_INLINE void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
 ESTBENCH_LANES_INLINE Lanes splat(double x) { return Lanes{x, x, x, x}; }
 
-// All ones where |r| <= band.
-ESTBENCH_LANES_INLINE Mask within(Lanes r, Lanes band) {
-    const Mask magnitude = reinterpret_cast<Mask>(r) & Mask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
-    return reinterpret_cast<Lanes>(magnitude) <= band;
+// |v| in every lane (std::fabs: the sign bit cleared).
+ESTBENCH_LANES_INLINE Lanes magnitude(Lanes v) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<Mask>(v) &
+                                   Mask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
 }
+
+// All ones where |r| <= band.
+ESTBENCH_LANES_INLINE Mask within(Lanes r, Lanes band) { return magnitude(r) <= band; }
 
 ESTBENCH_LANES_INLINE bool all_set(Mask ok) { return ((ok[0] & ok[1]) & (ok[2] & ok[3])) != 0; }
 
