@@ -6,7 +6,8 @@ add_library(estbench_scoring STATIC
   shifted_error.cpp
   delay_search.cpp
   rest_periods.cpp
-  cpu_cost.cpp)
+  cpu_cost.cpp
+  vector_isa.cpp)
 target_include_directories(estbench_scoring PUBLIC ${ESTBENCH_CORE_DIR})
 target_link_libraries(estbench_scoring PUBLIC estbench_series estbench_truth_interpolation)
 # No fused multiply-add contraction: identical inputs give identical metrics on every platform.

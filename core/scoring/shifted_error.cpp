@@ -1,5 +1,7 @@
 #include "scoring/shifted_error.hpp"
 
+#include "scoring/vector_isa.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -142,10 +144,8 @@ template <bool WithDerivatives>
     return k;
 }
 
-// The same code for AVX2 and for the x86-64 baseline (SSE2), and a switch for the tests that
-// compare the two. Elsewhere only the portable version exists.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define ESTBENCH_SWEEP_AVX2 1
+// The same code for AVX2 and for the x86-64 baseline (scoring/vector_isa.hpp).
+#ifdef ESTBENCH_SCORING_AVX2
 template <bool WithDerivatives>
 __attribute__((target("avx2"), noinline)) std::size_t grid_quads_avx2(Sums& sums, const GridRun& run) {
     return grid_quads_body<WithDerivatives>(sums, run);
@@ -157,21 +157,10 @@ __attribute__((noinline)) std::size_t grid_quads_baseline(Sums& sums, const Grid
     return grid_quads_body<WithDerivatives>(sums, run);
 }
 
-bool avx2_available() {
-#ifdef ESTBENCH_SWEEP_AVX2
-    static const bool available = __builtin_cpu_supports("avx2");
-    return available;
-#else
-    return false;
-#endif
-}
-
-bool g_avx2_allowed = true;
-
 template <bool WithDerivatives>
 std::size_t grid_quads(Sums& sums, const GridRun& run) {
-#ifdef ESTBENCH_SWEEP_AVX2
-    if (g_avx2_allowed && avx2_available()) return grid_quads_avx2<WithDerivatives>(sums, run);
+#ifdef ESTBENCH_SCORING_AVX2
+    if (use_avx2()) return grid_quads_avx2<WithDerivatives>(sums, run);
 #endif
     return grid_quads_baseline<WithDerivatives>(sums, run);
 }
@@ -326,14 +315,6 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
 }
 
 }  // namespace
-
-bool allow_avx2_sweeps(bool allowed) {
-    const bool before = g_avx2_allowed;
-    g_avx2_allowed = allowed;
-    return before;
-}
-
-bool avx2_sweeps_available() { return avx2_available(); }
 
 void shifted_errors(const ScoringTruth& truth, const EstimateInstants& instants,
                     std::span<const ShiftedSeries> series, bool with_derivatives,

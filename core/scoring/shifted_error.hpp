@@ -12,7 +12,8 @@
 // uncorrelated with x'' and vanishes at a perfect fit.
 //
 // One sweep over the estimates evaluates many series, each at its own shift, block by block
-// of estimates: a block's truth rows are loaded once for all series and stay in cache.
+// of estimates: a block's truth rows are loaded once for all series and stay in cache. On a
+// report grid, four estimates per vector step (AVX2 where available: scoring/vector_isa.hpp).
 #pragma once
 
 #include "scoring/scoring_truth.hpp"
@@ -58,12 +59,6 @@ struct ShiftedError {
 void shifted_errors(const ScoringTruth& truth, const EstimateInstants& instants,
                     std::span<const ShiftedSeries> series, bool with_derivatives,
                     std::span<ShiftedError> out);
-
-// The sweeps on a report grid use AVX2 where the CPU has it, the x86-64 baseline otherwise,
-// with the same results to the bit. For the tests that check so: whether AVX2 is available,
-// and a switch to forbid it (returns the previous setting; not thread-safe).
-bool avx2_sweeps_available();
-bool allow_avx2_sweeps(bool allowed);
 
 ShiftedError shifted_error(const ScoringTruth& truth, const EstimateInstants& instants,
                            const ShiftedSeries& series, bool with_derivatives);

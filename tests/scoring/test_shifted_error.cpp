@@ -4,6 +4,7 @@
 // Hermite weights, and the three running sums of add(). Bit for bit, with both instruction sets.
 #include "scoring/scoring_truth.hpp"
 #include "scoring/shifted_error.hpp"
+#include "scoring/vector_isa.hpp"
 #include "sensor/portable_random.hpp"
 #include "sensor/sine_truth.hpp"
 
@@ -53,7 +54,7 @@ TEST(ShiftedError, GridSweepsEqualThePlainSumsBitForBit) {
     const KinematicSeries series = testing::sine_truth(testing::six_sines(), 10000.0, 1.2);
     const ScoringTruth truth(series);
     PortableRandom random(5, 0);
-    const bool avx2_before = allow_avx2_sweeps(true);
+    const bool avx2_before = allow_avx2(true);
     for (std::size_t every : {1u, 3u, 10u}) {
         for (std::size_t count : {1u, 4u, 257u, 1000u, 1003u}) {
             std::vector<double> times, values;
@@ -69,8 +70,8 @@ TEST(ShiftedError, GridSweepsEqualThePlainSumsBitForBit) {
                     const ShiftedSeries one{{values.data(), 1}, 4, order, tau_s};
                     const ShiftedError expected = reference(truth, times, values, one);
                     for (bool avx2 : {false, true}) {
-                        if (avx2 && !avx2_sweeps_available()) continue;
-                        allow_avx2_sweeps(avx2);
+                        if (avx2 && !avx2_available()) continue;
+                        allow_avx2(avx2);
                         const ShiftedError got = shifted_error(truth, instants, one, true);
                         expect_same(got.mean_squared, expected.mean_squared, "f");
                         expect_same(got.slope, expected.slope, "f'");
@@ -82,8 +83,8 @@ TEST(ShiftedError, GridSweepsEqualThePlainSumsBitForBit) {
             }
         }
     }
-    allow_avx2_sweeps(avx2_before);
-    std::cout << (avx2_sweeps_available() ? "compared the AVX2 and the baseline sweeps\n"
+    allow_avx2(avx2_before);
+    std::cout << (avx2_available() ? "compared the AVX2 and the baseline sweeps\n"
                                           : "no AVX2 on this CPU: compared the baseline sweeps\n");
 }
 
