@@ -78,15 +78,23 @@ struct IntervalLanes {
             load_lanes(qd + i + 1), load_lanes(qdd + i + 1)};
 }
 
+// p[i[l] + offset] in lane l.
+[[gnu::always_inline]] inline Lanes gather(const double* p, const std::size_t* i,
+                                           std::size_t offset) {
+    return Lanes{p[i[0] + offset], p[i[1] + offset], p[i[2] + offset], p[i[3] + offset]};
+}
+
 // Any four intervals i[0..3].
 [[gnu::always_inline]] inline IntervalLanes gathered_intervals(const double* q, const double* qd,
                                                                const double* qdd,
                                                                const std::size_t* i) {
-    const auto at = [i](const double* p, std::size_t offset) {
-        return Lanes{p[i[0] + offset], p[i[1] + offset], p[i[2] + offset], p[i[3] + offset]};
-    };
-    const Lanes q0 = at(q, 0);
-    return {q0, at(q, 1) - q0, at(qd, 0), at(qdd, 0), at(qd, 1), at(qdd, 1)};
+    const Lanes q0 = gather(q, i, 0);
+    return {q0,
+            gather(q, i, 1) - q0,
+            gather(qd, i, 0),
+            gather(qdd, i, 0),
+            gather(qd, i, 1),
+            gather(qdd, i, 1)};
 }
 
 // IntervalData::apply's operations, in its order, in every lane.
