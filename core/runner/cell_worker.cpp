@@ -8,7 +8,6 @@
 #include "runner/child_process.hpp"
 #include "runner/host_failure.hpp"
 #include "runner/run_execution.hpp"
-#include "scoring/scoring_truth.hpp"
 #include "sensor/sensor_model.hpp"
 
 #include <charconv>
@@ -179,17 +178,6 @@ int run_cell(const CellJob& job, int report_fd) {
         measure_error = std::string("measuring the cell's log failed: ") + e.what();
     }
 
-    // The truth prepared for scoring once for the cell's runs (by the runner, for all of the
-    // scenario's cells) rather than in each run's process. If it cannot be built, every run
-    // reports the error itself.
-    std::optional<ScoringTruth> own_scoring_truth;
-    const ScoringTruth* scoring_truth = job.scoring_truth;
-    if (scoring_truth == nullptr) {
-        try {
-            scoring_truth = &own_scoring_truth.emplace(job.truth);
-        } catch (const std::exception&) {
-        }
-    }
 
     const KeepRule& keep = plan.matrix.keep;
     const TimeWindow window{keep.window_begin_s, keep.window_end_s};
@@ -209,7 +197,7 @@ int run_cell(const CellJob& job, int report_fd) {
         } else {
             const RunInputs inputs{run,    configuration,    job.truth, log,
                                    sensor, plan.matrix.scoring, window, job.output_dir,
-                                   scoring_truth};
+                                   job.scoring_truth};
             const auto deadline = std::chrono::steady_clock::now() +
                                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_s));

@@ -25,8 +25,8 @@ struct CellJob {
     std::vector<std::size_t> runs;  // indices into plan.runs, all of this cell, pending
     const KinematicSeries& truth;
     std::filesystem::path output_dir;
-    // `truth` prepared for scoring by the runner, shared by every cell of the scenario (null:
-    // the cell's worker prepares it, or each run reports why it cannot be).
+    // `truth` prepared for scoring by the runner, shared by every cell of the scenario (null
+    // when it cannot be: each run then reports why).
     const ScoringTruth* scoring_truth = nullptr;
 };
 

@@ -301,10 +301,7 @@ private:
         TruthState& truth = truths_[plan_.cells[cell].scenario];
         if (!truth.scoring_tried) {
             truth.scoring_tried = true;
-            try {
-                truth.scoring = std::make_unique<ScoringTruth>(truth.truth);
-            } catch (const std::exception&) {  // each run then reports why
-            }
+            truth.scoring = prepare_scoring_truth(truth.truth);
         }
         const CellJob job{plan_, cell, pending_by_cell_[cell], truth.truth, dir_, truth.scoring.get()};
         Running r{ChildProcess::start([job](int fd) { return run_cell(job, fd); }, open_fds()),

@@ -2,6 +2,8 @@
 
 #include "scoring/scores.hpp"
 
+#include <exception>
+
 namespace estbench {
 
 namespace {
@@ -32,6 +34,14 @@ ScoringTruth::ScoringTruth(const KinematicSeries& truth, const RestSettings& res
         }
     }
     for (std::size_t j = 0; j < joints_; ++j) rest_.push_back(estbench::rest_intervals(truth, j, rest));
+}
+
+std::unique_ptr<ScoringTruth> prepare_scoring_truth(const KinematicSeries& truth) {
+    try {
+        return std::make_unique<ScoringTruth>(truth);
+    } catch (const std::exception&) {  // as a truth that cannot be interpolated
+        return nullptr;
+    }
 }
 
 std::vector<RestInterval> ScoringTruth::rest_intervals(std::size_t joint,

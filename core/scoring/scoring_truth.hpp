@@ -12,6 +12,7 @@
 #include "series/truth_interpolation.hpp"
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace estbench {
@@ -65,5 +66,9 @@ private:
     RestSettings rest_settings_;
     std::vector<std::vector<RestInterval>> rest_;  // per joint
 };
+
+// The truth prepared for scoring once for many runs, or null when it cannot be (the error the
+// constructor would throw is then each run's own, from scoring the raw truth).
+std::unique_ptr<ScoringTruth> prepare_scoring_truth(const KinematicSeries& truth);
 
 }  // namespace estbench

@@ -13,7 +13,7 @@
 
 #include <algorithm>
 #include <map>
-#include <optional>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -230,16 +230,12 @@ int run_tuning_job(const TuningContext& context, const TuningJob& job,
             by_log[{r.run.cell, r.run.seed}].push_back(&r);
     // Each scenario's truth prepared for scoring once, for all its held-out runs (as a cell's
     // worker does); if it cannot be, every run reports the error itself.
-    std::map<std::size_t, std::optional<ScoringTruth>> scoring_truths;
+    std::map<std::size_t, std::unique_ptr<ScoringTruth>> scoring_truths;
     for (const auto& [key, log_runs] : by_log) {
         const std::size_t s = key.first;
-        std::optional<ScoringTruth>& scoring_truth = scoring_truths[s];
-        if (!scoring_truth) {
-            try {
-                scoring_truth.emplace(context.truths[s]);
-            } catch (const std::exception&) {
-            }
-        }
+        const auto [prepared, first] = scoring_truths.try_emplace(s);
+        if (first) prepared->second = prepare_scoring_truth(context.truths[s]);
+        const ScoringTruth* scoring_truth = prepared->second.get();
         PositionLog log;
         std::string measure_error;
         try {
@@ -263,7 +259,7 @@ int run_tuning_job(const TuningContext& context, const TuningJob& job,
                 const RunInputs inputs{r->run,         configuration, context.truths[s],
                                        log,            sensor,        matrix.scoring,
                                        TimeWindow{},   context.tuning_dir,
-                                       scoring_truth ? &*scoring_truth : nullptr};
+                                       scoring_truth};
                 rows = execute_run(inputs);
             }
             write_run_result(context.tuning_dir, r->run, rows);
