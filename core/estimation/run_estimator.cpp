@@ -32,9 +32,6 @@ std::string number_text(double value) {
     return text;
 }
 
-// The first value that breaks the host's promise to its callers: finite estimates within
-// their physical bounds (plugin_host/output_bounds.hpp), non-negative variances within the
-// squares of those bounds.
 // Every value within its bound (|v| <= bound, which is false for NaN and infinities) and every
 // variance >= 0: the one test each sample takes; find_invalid then says which value failed.
 bool all_valid(const EstimateView& view) {
@@ -55,6 +52,9 @@ bool all_valid(const EstimateView& view) {
            variance_within(view.acceleration_variance, a * a);
 }
 
+// The first value that breaks the host's promise to its callers: finite estimates within
+// their physical bounds (plugin_host/output_bounds.hpp), non-negative variances within the
+// squares of those bounds.
 std::optional<RunFailure> find_invalid(const EstimateView& view, std::size_t sample, double time_s) {
     if (all_valid(view)) return std::nullopt;
     struct Block {

@@ -194,6 +194,7 @@ struct GridShift {
     std::int64_t m = 0;
     double s = 0.0;
     HermiteWeights w0, w1;
+    LaneWeights lanes0, lanes1;  // w0 and w1 in every lane
 };
 
 // The sweeps go over the estimates in blocks of kBlock and, within a block, one series at a
@@ -273,11 +274,8 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         shift.w0 = hermite_weights(shift.s, h, series[n].derivative_order);
         shift.w1 = WithDerivatives ? hermite_weights(shift.s, h, series[n].derivative_order + 1)
                                    : shift.w0;
-    }
-    std::vector<LaneWeights> lane_w0, lane_w1;
-    for (const GridShift& shift : shifts) {
-        lane_w0.push_back(broadcast(shift.w0));
-        lane_w1.push_back(broadcast(shift.w1));
+        shift.lanes0 = broadcast(shift.w0);
+        shift.lanes1 = broadcast(shift.w1);
     }
     const auto last_interval = static_cast<std::int64_t>(dense.report_count()) - 2;
     std::int64_t reports[kBlock];
@@ -299,8 +297,8 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
                               last_interval,
                               one.estimates.values + k0 * one.estimates.stride,
                               one.estimates.stride,
-                              &lane_w0[n],
-                              &lane_w1[n]};
+                              &shift.lanes0,
+                              &shift.lanes1};
             Sums own = sums[n];
             std::size_t k = k0 + grid_quads<WithDerivatives>(own, run);
             for (; k < k1; ++k) {  // the rest of the block (its ends, or near the truth's ends)
