@@ -22,6 +22,11 @@ using Mask = std::int64_t __attribute__((vector_size(32)));  // all ones or 0 pe
 
 #define ESTBENCH_LANES_INLINE [[gnu::always_inline]] inline
 
+// Code compiled for AVX2 beside the baseline: x86-64 with GCC or Clang.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ESTBENCH_LANES_AVX2 1
+#endif
+
 ESTBENCH_LANES_INLINE Lanes load(const double* p) {
     Lanes v;
     std::memcpy(&v, p, sizeof v);
@@ -82,7 +87,7 @@ ESTBENCH_LANES_INLINE void divide(const double* a, const double* b, double* out,
 // switch for the tests that compare it with the baseline (set before use; not thread-safe).
 inline bool avx2_allowed = true;
 inline bool avx2_available() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef ESTBENCH_LANES_AVX2
     static const bool available = [] {
         __builtin_cpu_init();  // a plugin may get here before its constructors ran
         return __builtin_cpu_supports("avx2") != 0;

@@ -85,6 +85,8 @@ public:
     double intercept() const { return intercept_numerator() / n_; }
     double intercept_numerator() const { return sum_x_ - slope_ * sum_t_; }
     double count() const { return n_; }
+    double sum_x() const { return sum_x_; }
+    double sum_t() const { return sum_t_; }
     // The same within 2 ulps, by a multiplication with 1 / n (computed off the critical path):
     // the slope's and the intercept's divisions in a row were ~20 % of a hull window's time,
     // and the hull test only needs the intercept to within its margin (see above).
@@ -131,8 +133,8 @@ struct BestFitScratch {
     SupportChain upper;  // points (dt_j, xi_j)
     SupportChain lower;  // points (dt_j, -xi_j)
     // Per plainly tested window i (index i): xi_i = x_{k-i} - x_k, and the line's slope and
-    // intercept with the numerators and denominators they are divided from.
-    std::vector<double> xi, slope, intercept, numerator, denominator;
+    // intercept with the numerators, denominators and sum of tau they are computed from.
+    std::vector<double> xi, slope, intercept, numerator, denominator, sum_t;
 };
 
 // The O(n log n) algorithm: same window, same slope as bestfit_plain for every input. Windows
@@ -165,22 +167,22 @@ ESTBENCH_LANES_INLINE bool plain_windows_pass_body(const SeriesWindow& w, BandTe
     LeastSquaresSums running = sums;
     double* numerator = scratch.numerator.data();
     double* denominator = scratch.denominator.data();
+    double* intercept = scratch.intercept.data();  // sum_x until the intercepts replace it
+    double* sum_t = scratch.sum_t.data();
     for (std::size_t i = 2; i <= last; ++i) {
         running.accumulate(-w.dt[i], xi[i], i);
         numerator[i] = running.numerator();
         denominator[i] = running.denominator();
+        intercept[i] = running.sum_x();
+        sum_t[i] = running.sum_t();
     }
     double* slope = scratch.slope.data();
     lanes::divide(numerator, denominator, slope, 2, last);
-    double* intercept = scratch.intercept.data();
     if (!anchored) {
-        // The intercepts' numerators and counts, along the same running sums again.
-        LeastSquaresSums again = sums;
+        // LeastSquaresSums::intercept() of every window: (sum_x - slope sum_t) / n.
         for (std::size_t i = 2; i <= last; ++i) {
-            again.accumulate(-w.dt[i], xi[i], i);
-            again.set_slope(slope[i]);
-            numerator[i] = again.intercept_numerator();
-            denominator[i] = again.count();
+            numerator[i] = intercept[i] - slope[i] * sum_t[i];
+            denominator[i] = static_cast<double>(i + 1);
         }
         lanes::divide(numerator, denominator, intercept, 2, last);
     }
@@ -198,7 +200,7 @@ ESTBENCH_LANES_INLINE bool plain_windows_pass_body(const SeriesWindow& w, BandTe
     return true;
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef ESTBENCH_LANES_AVX2
 [[gnu::target("avx2"), gnu::noinline]] inline bool plain_windows_pass_avx2(
     const SeriesWindow& w, BandTest test, double band, std::size_t last, BestFitScratch& scratch,
     LeastSquaresSums& sums, WindowChoice& choice) {
@@ -218,9 +220,9 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
                                std::size_t last, BestFitScratch& scratch, LeastSquaresSums& sums,
                                WindowChoice& choice) {
     for (std::vector<double>* v : {&scratch.xi, &scratch.slope, &scratch.intercept,
-                                   &scratch.numerator, &scratch.denominator})
+                                   &scratch.numerator, &scratch.denominator, &scratch.sum_t})
         if (v->size() < last + 1) v->resize(last + 1);
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef ESTBENCH_LANES_AVX2
     if (lanes::use_avx2())
         return plain_windows_pass_avx2(w, test, band, last, scratch, sums, choice);
 #endif
