@@ -134,10 +134,15 @@ void run_case(benchmark::State& state, const Case& c) {
     double t = 0.0;
     for (; k < std::min<std::size_t>(table.samples, 20000); ++k, t += table.period_s)
         estimator.update(t, {table.row(k), kJoints});
+    // The timed loop walks the rows with a compare, not table.row()'s division (~2 ns).
+    const double* row = table.row(k);
+    const double* const first_row = table.rows.data();
+    const double* const past_last_row = first_row + table.samples * kJoints;
     for (auto _ : state) {
-        const EstimateView out = estimator.update(t, {table.row(k), kJoints});
+        const EstimateView out = estimator.update(t, {row, kJoints});
         benchmark::DoNotOptimize(out.velocity_rad_s.data());
-        ++k;
+        row += kJoints;
+        if (row == past_last_row) row = first_row;
         t += table.period_s;
     }
     benchmark::ClobberMemory();

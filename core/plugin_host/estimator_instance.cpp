@@ -49,6 +49,18 @@ EstimatorInstance::EstimatorInstance(std::shared_ptr<const PluginLibrary> librar
     if (joint_count_ == 0) throw PluginError("an estimator needs at least one joint");
     if (!(setup.nominal_period_s > 0.0) || !std::isfinite(setup.nominal_period_s))
         throw PluginError("the nominal sample period must be positive and finite");
+    const std::size_t n = joint_count_;
+    double* base = buffers_.data();
+    const bool variances = info().reports_variance;
+    blocks_ = {base, base + n, base + 2 * n, variances ? base + 3 * n : nullptr,
+               variances ? base + 4 * n : nullptr, variances ? base + 5 * n : nullptr};
+    auto block = [&](std::size_t i) { return std::span<const double>(base + i * n, n); };
+    view_ = {block(0), block(1), block(2), {}, {}, {}};
+    if (variances) {
+        view_.position_variance = block(3);
+        view_.velocity_variance = block(4);
+        view_.acceleration_variance = block(5);
+    }
     estbench_create_args args{};
     args.struct_size = sizeof(args);
     args.joint_count = static_cast<std::uint32_t>(joint_count_);
@@ -92,13 +104,7 @@ EstimateView EstimatorInstance::update(double time_s, std::span<const double> po
         throw PluginError("plugin '" + info().id +
                           "' is a whole-log estimator (ABI 1.1 estimate_log): it cannot be fed "
                           "sample by sample");
-    const std::size_t n = joint_count_;
-    double* base = buffers_.data();
-    const bool variances = info().reports_variance;
-    estbench_estimate out{base, base + n, base + 2 * n,
-                          variances ? base + 3 * n : nullptr,
-                          variances ? base + 4 * n : nullptr,
-                          variances ? base + 5 * n : nullptr};
+    estbench_estimate out = blocks_;
     estbench_sample sample{time_s, position_rad.data(), missed_samples};
     error_[0] = '\0';
     estbench_status status = ESTBENCH_STATUS_ERROR;
@@ -111,14 +117,7 @@ EstimateView EstimatorInstance::update(double time_s, std::span<const double> po
     if (status != ESTBENCH_STATUS_OK)
         throw PluginError("plugin '" + info().id + "' failed at t = " + time_text(time_s) +
                           " s: " + message_of(error_));
-    auto block = [&](std::size_t i) { return std::span<const double>(base + i * n, n); };
-    EstimateView view{block(0), block(1), block(2), {}, {}, {}};
-    if (variances) {
-        view.position_variance = block(3);
-        view.velocity_variance = block(4);
-        view.acceleration_variance = block(5);
-    }
-    return view;
+    return view_;
 }
 
 LogEstimates LogEstimates::unwritten(std::size_t sample_count, std::size_t joint_count,

@@ -87,6 +87,11 @@ private:
     // Six blocks of joint_count doubles: q, qd, qdd, then their variances.
     std::vector<double> buffers_;
     std::vector<char> error_;
+    // Fixed for the instance's life, so update() does not rebuild them: the blocks as the
+    // plugin is handed them (copied per call: the ABI lets the plugin write the struct) and
+    // as the caller reads them.
+    estbench_estimate blocks_{};
+    EstimateView view_{};
 };
 
 }  // namespace estbench

@@ -25,6 +25,8 @@
 #include <estbench/estimator.hpp>
 
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -176,7 +178,6 @@ public:
           period_s_(setup.nominal_period_s()),
           initial_velocity_std_(setup.parameter("initial_velocity_std")) {
         for (auto& state : state_) state.assign(setup.joint_count(), 0.0);
-        if constexpr (N == 2) previous_velocity_.assign(setup.joint_count(), 0.0);
     }
 
     void update(const Sample& sample, Estimate& estimate) {
@@ -191,96 +192,123 @@ public:
             acceleration_variance_ = N == 2 ? 2.0 * initial_velocity_std_ *
                                                   initial_velocity_std_ / (period_s_ * period_s_)
                                             : 0.0;
+            write_first(estimate);
         } else {
             const double dt = sample.time_s - previous_time_s_;
             const Vector<N> gain = track_.step(dt);
-            [[maybe_unused]] const Matrix<N>& before = track_.previous();
-            [[maybe_unused]] const Matrix<N>& posterior = track_.covariance();
             if constexpr (N == 2) {
                 // Acceleration: the difference of successive posterior velocities. Its error
                 // variance is (P11_k + P11_k-1 - 2 C) / dt^2, C = cov(e_k, e_k-1) =
                 // [(I - K H) F P_k-1]_11 = P11 - K1 (P01 + dt P11) (of P_k-1).
+                const Matrix<N>& before = track_.previous();
+                const Matrix<N>& posterior = track_.covariance();
                 const double cross =
                     before(1, 1) - gain[1] * (before(0, 1) + dt * before(1, 1));
                 acceleration_variance_ =
                     (posterior(1, 1) + before(1, 1) - 2.0 * cross) / (dt * dt);
-                previous_velocity_ = state_[1];
             }
-            correct_joints(dt, gain, sample.position_rad.data());
-            if constexpr (N == 2) {
-                const double inverse_dt = 1.0 / dt;
-                for (std::size_t c = 0; c < joints; ++c)
-                    estimate.acceleration_rad_s2[c] =
-                        (state_[1][c] - previous_velocity_[c]) * inverse_dt;
-            }
+            if (estimate.position_variance.empty())
+                correct_joints<false>(dt, gain, sample.position_rad.data(), estimate);
+            else
+                correct_joints<true>(dt, gain, sample.position_rad.data(), estimate);
         }
         previous_time_s_ = sample.time_s;
-        write(estimate, !started_once_);
-        started_once_ = true;
     }
 
 private:
     // x- = F(dt) x and x = x- + K (y - x-[0]) for every joint: per state, the sum
-    // x_i + dt x_{i+1} + dt^2/2 x_{i+2} + ... left to right (the 3-state filter's order).
-    void correct_joints(double dt, const Vector<N>& gain, const double* __restrict y) {
-        const std::array<double, N> c = step_powers<N>(dt);
-        std::array<double*, N> x;
-        for (int i = 0; i < N; ++i) x[i] = state_[i].data();
-        const std::size_t joints = state_[0].size();
-        double k[N];
-        for (int i = 0; i < N; ++i) k[i] = gain[i];
-        if constexpr (N == 2) {
-            double* __restrict x0 = x[0];
-            double* __restrict x1 = x[1];
-            for (std::size_t j = 0; j < joints; ++j) {
+    // x_i + dt x_{i+1} + dt^2/2 x_{i+2} + ... left to right (the 3-state filter's order). The
+    // estimate is written in the same pass.
+    template <bool kVariances>
+    void correct_joints(double dt, const Vector<N>& gain, const double* y, Estimate& estimate) {
+        const Matrix<N>& posterior = track_.covariance();
+        double p2 = acceleration_variance_;
+        if constexpr (N >= 3) p2 = posterior(2, 2);
+        Step step{step_powers<N>(dt), {}, 1.0 / dt, posterior(0, 0), posterior(1, 1), p2};
+        for (int i = 0; i < N; ++i) step.gain[static_cast<std::size_t>(i)] = gain[i];
+        double* x[4] = {};
+        for (int i = 0; i < N; ++i) x[i] = state_[static_cast<std::size_t>(i)].data();
+        correct_and_write<kVariances>(step, state_[0].size(), y, x[0], x[1], x[2], x[3],
+                                      estimate.position_rad.data(), estimate.velocity_rad_s.data(),
+                                      estimate.acceleration_rad_s2.data(),
+                                      estimate.position_variance.data(),
+                                      estimate.velocity_variance.data(),
+                                      estimate.acceleration_variance.data());
+    }
+
+    struct Step {
+        std::array<double, N> powers;  // 1, dt, dt^2/2, dt^3/6
+        std::array<double, N> gain;
+        double inverse_dt;
+        double p0, p1, p2;  // the reported variances of angle, velocity, acceleration
+    };
+
+    // The loop itself, with every array a restrict parameter (GCC honours restrict on
+    // parameters, not on local pointers): the state, the sample and the host's output blocks
+    // are distinct, so it vectorizes across joints with no overlap tests.
+    template <bool kVariances>
+    static void correct_and_write(const Step& step, std::size_t joints,
+                                  const double* __restrict y, double* __restrict x0,
+                                  double* __restrict x1, double* __restrict x2,
+                                  double* __restrict x3, double* __restrict out_angle,
+                                  double* __restrict out_velocity,
+                                  double* __restrict out_acceleration,
+                                  double* __restrict out_angle_variance,
+                                  double* __restrict out_velocity_variance,
+                                  double* __restrict out_acceleration_variance) {
+        const std::array<double, N> c = step.powers;
+        const std::array<double, N> k = step.gain;
+        const double p0 = step.p0, p1 = step.p1, p2 = step.p2;
+        for (std::size_t j = 0; j < joints; ++j) {
+            double angle_after, velocity_after, acceleration_after;
+            if constexpr (N == 2) {
                 const double angle = x0[j] + c[1] * x1[j];
                 const double innovation = y[j] - angle;
-                x0[j] = angle + k[0] * innovation;
-                x1[j] = x1[j] + k[1] * innovation;
-            }
-        } else if constexpr (N == 3) {
-            double* __restrict x0 = x[0];
-            double* __restrict x1 = x[1];
-            double* __restrict x2 = x[2];
-            for (std::size_t j = 0; j < joints; ++j) {
+                angle_after = angle + k[0] * innovation;
+                velocity_after = x1[j] + k[1] * innovation;
+                acceleration_after = (velocity_after - x1[j]) * step.inverse_dt;
+            } else if constexpr (N == 3) {
                 const double angle = x0[j] + c[1] * x1[j] + c[2] * x2[j];
                 const double velocity = x1[j] + c[1] * x2[j];
                 const double innovation = y[j] - angle;
-                x0[j] = angle + k[0] * innovation;
-                x1[j] = velocity + k[1] * innovation;
-                x2[j] += k[2] * innovation;
-            }
-        } else {
-            double* __restrict x0 = x[0];
-            double* __restrict x1 = x[1];
-            double* __restrict x2 = x[2];
-            double* __restrict x3 = x[3];
-            for (std::size_t j = 0; j < joints; ++j) {
+                angle_after = angle + k[0] * innovation;
+                velocity_after = velocity + k[1] * innovation;
+                acceleration_after = x2[j] + k[2] * innovation;
+                x2[j] = acceleration_after;
+            } else {
                 const double angle = x0[j] + c[1] * x1[j] + c[2] * x2[j] + c[3] * x3[j];
                 const double velocity = x1[j] + c[1] * x2[j] + c[2] * x3[j];
                 const double acceleration = x2[j] + c[1] * x3[j];
                 const double innovation = y[j] - angle;
-                x0[j] = angle + k[0] * innovation;
-                x1[j] = velocity + k[1] * innovation;
-                x2[j] = acceleration + k[2] * innovation;
+                angle_after = angle + k[0] * innovation;
+                velocity_after = velocity + k[1] * innovation;
+                acceleration_after = acceleration + k[2] * innovation;
+                x2[j] = acceleration_after;
                 x3[j] += k[3] * innovation;
+            }
+            x0[j] = out_angle[j] = angle_after;
+            x1[j] = out_velocity[j] = velocity_after;
+            out_acceleration[j] = acceleration_after;
+            if constexpr (kVariances) {
+                out_angle_variance[j] = p0;
+                out_velocity_variance[j] = p1;
+                out_acceleration_variance[j] = p2;
             }
         }
     }
 
-    void write(Estimate& estimate, bool first) const {
+    // The first sample's estimate: the measured angle, zero rates, the initial covariance.
+    void write_first(Estimate& estimate) const {
         const std::size_t joints = state_[0].size();
-        const double* x0 = state_[0].data();
-        const double* x1 = state_[1].data();
         for (std::size_t c = 0; c < joints; ++c) {
-            estimate.position_rad[c] = x0[c];
-            estimate.velocity_rad_s[c] = x1[c];
+            estimate.position_rad[c] = state_[0][c];
+            estimate.velocity_rad_s[c] = state_[1][c];
         }
-        if constexpr (N >= 3) {
-            const double* x2 = state_[2].data();
-            for (std::size_t c = 0; c < joints; ++c) estimate.acceleration_rad_s2[c] = x2[c];
-        } else if (first) {
-            for (std::size_t c = 0; c < joints; ++c) estimate.acceleration_rad_s2[c] = 0.0;
+        for (std::size_t c = 0; c < joints; ++c) {
+            if constexpr (N >= 3)
+                estimate.acceleration_rad_s2[c] = state_[2][c];
+            else
+                estimate.acceleration_rad_s2[c] = 0.0;
         }
         if (estimate.position_variance.empty()) return;
         const Matrix<N>& posterior = track_.covariance();
@@ -294,7 +322,21 @@ private:
         }
     }
 
+    // One branch for the usual case. A double is finite unless its 11 exponent bits are all
+    // set, and exponent + 1 reaches bit 11 (0x800) only then: OR over the timestamp and every
+    // position (an integer reduction, which vectorizes) and test that bit.
     void check(const Sample& sample) const {
+        std::uint64_t exponents = exponent_plus_one(sample.time_s);
+        for (const double angle : sample.position_rad) exponents |= exponent_plus_one(angle);
+        if ((exponents & 0x800u) != 0 || (started_ && !(sample.time_s > previous_time_s_)))
+            report_invalid(sample);
+    }
+
+    static std::uint64_t exponent_plus_one(double value) {
+        return ((std::bit_cast<std::uint64_t>(value) >> 52) & 0x7ffu) + 1;
+    }
+
+    [[gnu::cold, noreturn]] void report_invalid(const Sample& sample) const {
         if (!std::isfinite(sample.time_s))
             throw std::invalid_argument(id_ + ": the timestamp is not finite");
         if (started_ && !(sample.time_s > previous_time_s_))
@@ -306,6 +348,7 @@ private:
                 throw std::invalid_argument(id_ + ": the position of joint " +
                                             std::to_string(c + 1) + " is not finite at t = " +
                                             number(sample.time_s) + " s");
+        throw std::logic_error(id_ + ": report_invalid called on a valid sample");
     }
 
     std::string id_;
@@ -313,11 +356,9 @@ private:
     double period_s_;
     double initial_velocity_std_;
     std::array<std::vector<double>, N> state_;  // per state, per joint (structure of arrays)
-    std::vector<double> previous_velocity_;     // order 2: for the acceleration difference
     double acceleration_variance_ = 0.0;        // order 2
     double previous_time_s_ = 0.0;
     bool started_ = false;
-    bool started_once_ = false;
 };
 
 }  // namespace estbench::kalman

@@ -3,6 +3,7 @@
 // 1e-12 with the Riccati steady state, the steady state of estimators.md, exact tracking of
 // parabolas (the triple integrator's model), the covariance recursion over irregular steps and
 // gaps for both noise models, R and P0 from the sensor and the parameters, and bad input.
+#include "estimators/causal_test_support.hpp"
 #include "estimators/kalman_family_checks.hpp"
 #include "estimators/plugin_runner.hpp"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -222,6 +224,34 @@ TEST(KalmanPlugin, RefusesToGuessTheMeasurementVariance) {
     noiseless.sensor.noise_bound_rad = 0.0;
     expect_create_error(noiseless, "R would be 0");
     expect_create_error(paper_sensor({{"noise_model", 0.5}}), "noise_model must be 0");
+}
+
+// The finiteness check reads exponent bits (kalman_filter.hpp): every kind of non-finite value
+// in any joint, or in the timestamp, is refused; the extreme finite values are not.
+TEST(KalmanPlugin, RefusesEveryNonFiniteValueAndAcceptsExtremeFiniteOnes) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto six_joints = [](Signal s) {
+        s.position_rad.assign(6, s.position_rad[0]);
+        return s;
+    };
+    for (const char* id : {"kalman", "kalman_cv", "kalman_cj"}) {
+        for (const double bad : {inf, -inf, nan, -nan}) {
+            Signal signal = six_joints(sample_signal({0.0, 0.02, 0.04, 0.06}, parabola));
+            signal.position_rad[5][2] = bad;
+            expect_plugin_error(id, signal, paper_sensor(), "joint 6 is not finite");
+            Signal time = six_joints(sample_signal({0.0, 0.02, 0.04, 0.06}, parabola));
+            time.time_s[2] = bad;  // not the first step: that sets the nominal period
+            expect_plugin_error(id, time, paper_sensor(), "timestamp is not finite");
+        }
+        for (const double extreme : {std::numeric_limits<double>::max(),
+                                     -std::numeric_limits<double>::max(),
+                                     std::numeric_limits<double>::denorm_min(), -0.0}) {
+            Signal signal = six_joints(sample_signal({0.0, 0.02, 0.04, 0.06}, parabola));
+            signal.position_rad[5][2] = extreme;
+            EXPECT_NO_THROW(run_plugin(id, signal, paper_sensor())) << id << " " << extreme;
+        }
+    }
 }
 
 TEST(KalmanPlugin, RejectsNonIncreasingTimeAndNonFinitePositions) {
