@@ -19,8 +19,9 @@
 //
 //   plain, O(n^2) per sample: every residual of every window, as defined above.
 //
-//   incremental, O(n log n) per sample (amortized O(1) plus two O(log n) queries per window;
-//       windows up to kPlainWindows = 16 are tested plainly, which is cheaper that short):
+//   incremental, O(n log n) per sample (amortized O(1) per window, plus two O(log n) queries
+//       for a window the running bounds below cannot pass; windows up to kPlainWindows = 16 are
+//       tested plainly, which is cheaper that short):
 //       both band tests are "every residual r_j = xi_j + b_i dt_j - a_i lies in [-d, d]" (a_i
 //       the intercept at t_k; a_i = 0 for the anchored line), i.e.
 //           max_j (xi_j + b_i dt_j) - a_i <= d   and   min_j (xi_j + b_i dt_j) - a_i >= -d,
@@ -43,6 +44,25 @@
 // 2 u |a_i| of the plain test's fl(fl(S_x - b S_t) / n): one more term of the error sum, far
 // below m (S >= |a_i|), so the certain decisions stay certain. As for end-fit (endfit_window.hpp), this needs IEEE double
 // arithmetic without contraction into fused multiply-adds (-ffp-contract=off).
+//
+// Running bounds: most windows pass far inside the band, and a pass needs only an upper bound
+// on the maximum and a lower bound on the minimum, not the extremes themselves. Going from
+// window i-1 to window i the slope changes by b_i - b_{i-1}, and every sample already covered
+// has an age 0 <= dt_j <= dt_p (p: the previous window's newest sample; ages grow with j), so
+//   max_j (xi_j + b_i dt_j) <= max_j (xi_j + b_{i-1} dt_j) + max(0, (b_i - b_{i-1}) dt_p),
+// and the same downwards for the minimum; the window's one new sample is then taken in with
+// its own value. The bounds start at the first hull window from that window's samples, and
+// restart from the hulls' answers whenever the hulls are queried. Their rounding is carried
+// explicitly: `error` grows by 8 u times the magnitudes each step rounds (a handful of
+// roundings each), starts at 8 u S (from the samples: two roundings of at most S each) or at
+// 8 u (i + 1) S (from the hulls: 2 u S per vertex), so upper + error and lower - error
+// certainly enclose the exact extremes. A window passes on the bounds alone when they lie
+// inside the band narrowed by m: the plain test then certainly passes, by the argument above
+// (its residuals are within 5 u S of the exact ones, the bound comparison rounds a few more
+// times at magnitudes below S, all far below m). Otherwise the hulls, which are grown only
+// when queried (the samples not yet in them first, amortized O(1) each), decide as above.
+// Same choices, and no hull work on the windows that pass clearly: the worst case (every
+// window passing) costs about the same per window at cap 256 as at cap 16.
 #pragma once
 
 #include "foaw_common/band_lanes.hpp"
@@ -54,6 +74,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace estbench::foaw {
@@ -135,6 +156,9 @@ struct BestFitScratch {
     // Per plainly tested window i (index i): xi_i = x_{k-i} - x_k, and the line's slope and
     // intercept with the numerators, denominators and sum of tau they are computed from.
     std::vector<double> xi, slope, intercept, numerator, denominator, sum_t;
+    // inverse_count[i] = 1 / (i + 1), for the hull windows' intercepts (a division saved per
+    // window); grown on demand.
+    std::vector<double> inverse_count;
 };
 
 // The O(n log n) algorithm: same window, same slope as bestfit_plain for every input. Windows
@@ -229,13 +253,66 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
     return plain_windows_pass_baseline(w, test, band, last, scratch, sums, choice);
 }
 
-inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,
-                                        BestFitScratch& scratch,
-                                        std::size_t plain_windows = kPlainWindows) {
+// Bounds on the extremes max_j / min_j (xi_j + b dt_j) over the samples a window's test covers,
+// carried from one window to the next without a hull query (see "Running bounds" above).
+struct RunningBounds {
+    bool known = false;
+    double slope = 0.0;         // the window's slope b they hold for
+    double upper = 0.0;         // upper + error >= the exact maximum
+    double lower = 0.0;         // lower - error <= the exact minimum
+    double error = 0.0;
+
+    // Window i's bounds from window i-1's: the samples already covered, whose ages are at most
+    // `previous_age_s`, move by (b_i - b_{i-1}) age; `newest` = xi + b_i dt of the one sample
+    // the window adds.
+    void advance(double slope_i, double previous_age_s, double newest, double newest_age_s) {
+        // 8 u per rounded magnitude: each step rounds a handful of times, and the sum of these
+        // terms rounds too (relative error far below 2).
+        constexpr double kRounding = 0x1p-50;
+        const double shift = (slope_i - slope) * previous_age_s;
+        const double raised = upper + std::max(shift, 0.0);
+        const double lowered = lower + std::min(shift, 0.0);
+        upper = std::max(raised, newest);
+        lower = std::min(lowered, newest);
+        error += kRounding * (std::fabs(shift) + std::fabs(raised) + std::fabs(lowered) +
+                              std::fabs(newest) + std::fabs(slope_i) * newest_age_s);
+        slope = slope_i;
+    }
+
+    // Window i's bounds from its own samples first..last: each xi_j + b dt_j rounds twice, at
+    // magnitudes of at most `scale` (S: Y + |b| dt_i and more).
+    void start(const double* value, const double* dt, std::size_t first, std::size_t last,
+               double x_newest, double slope_i, double scale) {
+        double highest = -std::numeric_limits<double>::infinity();
+        double lowest = std::numeric_limits<double>::infinity();
+        for (std::size_t j = first; j <= last; ++j) {
+            const double v = (value[j] - x_newest) + slope_i * dt[j];
+            highest = std::max(highest, v);
+            lowest = std::min(lowest, v);
+        }
+        reset(slope_i, highest, lowest, 0x1p-50 * scale);
+    }
+
+    // From the hulls' answers for window i (within 2 u S per vertex of the exact extremes).
+    void reset(double slope_i, double highest_value, double lowest_value, double query_error) {
+        known = true;
+        slope = slope_i;
+        upper = highest_value;
+        lower = lowest_value;
+        error = query_error;
+    }
+};
+
+// bestfit_incremental for one band test (a compile-time constant: fewer live values and no
+// test of it in the window loop).
+template <BandTest test>
+WindowChoice bestfit_incremental_for(const SeriesWindow& w, double band, BestFitScratch& scratch,
+                                     std::size_t plain_windows) {
     // 2^-40 = 8192 u: the relative margin per window sample. The floor covers subnormals.
     constexpr double kMarginScale = 0x1p-40;
     constexpr double kMarginFloor = 1e-300;
-    const bool anchored = test == BandTest::anchored_at_newest;
+    constexpr double kQueryRounding = 0x1p-50;  // 8 u per vertex: above the hulls' 2 u S each
+    constexpr bool anchored = test == BandTest::anchored_at_newest;
     const double x_newest = w.value[0];
     const double position_scale = anchored ? 2.0 * std::fabs(x_newest) : 0.0;
     LeastSquaresSums sums;
@@ -247,28 +324,51 @@ inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, do
     scratch.lower.clear();
     scratch.upper.reserve(w.intervals + 1);
     scratch.lower.reserve(w.intervals + 1);
+    std::vector<double>& inverse_count = scratch.inverse_count;
+    for (std::size_t i = inverse_count.size(); i <= w.intervals; ++i)
+        inverse_count.push_back(1.0 / static_cast<double>(i + 1));
     std::size_t next_point = anchored ? 1 : 0;  // the next sample j to add to the hulls
-    double spread = 0.0;  // Y = max |xi_j| over the points in the hulls
+    // Window i tests the samples j = 0..i, or 1..i-1; Y = max |xi_j| over them, one more
+    // sample per window.
+    double spread = 0.0;
+    for (std::size_t j = next_point; j < (anchored ? plain_last : plain_last + 1); ++j)
+        spread = std::max(spread, std::fabs(w.value[j] - x_newest));
+    RunningBounds bounds;
+    std::uint32_t bound_passes = 0;
     for (std::size_t i = plain_last + 1; i <= w.intervals; ++i) {  // i >= 2
         const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
         // The hulls decide with an intercept within 2 ulps of the plain test's (2 u |a_i|,
         // inside the margin's share for |a_i|); a near-tie gets the exact one.
-        const double intercept =
-            anchored ? 0.0 : sums.intercept_near(1.0 / static_cast<double>(i + 1));
-        // The hulls hold the samples the test of window i covers: j = 0..i, or 1..i-1.
+        const double intercept = anchored ? 0.0 : sums.intercept_near(inverse_count[i]);
         const std::size_t newest_tested = anchored ? i - 1 : i;
+        spread = std::max(spread, std::fabs(w.value[newest_tested] - x_newest));
+        const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
+                             std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
+        const double margin = kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
+        if (bounds.known)
+            bounds.advance(slope, w.dt[newest_tested - 1],
+                           (w.value[newest_tested] - x_newest) + slope * w.dt[newest_tested],
+                           w.dt[newest_tested]);
+        else
+            bounds.start(w.value, w.dt, anchored ? 1 : 0, newest_tested, x_newest, slope, scale);
+        if (bounds.upper - intercept + bounds.error <= band - margin &&
+            bounds.lower - intercept - bounds.error >= -band + margin) {
+            ++bound_passes;
+            choice.slope = slope;
+            choice.intervals = static_cast<std::uint32_t>(i);
+            continue;
+        }
+        // The hulls hold every sample up to the newest tested (added only when queried).
         for (; next_point <= newest_tested; ++next_point) {
             const double x = w.dt[next_point];
             const double y = w.value[next_point] - x_newest;
             scratch.upper.add(x, y);
             scratch.lower.add(x, -y);
-            spread = std::max(spread, std::fabs(y));
         }
-        const double highest = scratch.upper.max_value(slope) - intercept;
-        const double lowest = -scratch.lower.max_value(-slope) - intercept;
-        const double scale = position_scale + (anchored ? 2.0 : 1.0) * spread +
-                             std::fabs(intercept) + std::fabs(slope) * w.dt[i] + band;
-        const double margin = kMarginScale * static_cast<double>(i + 4) * scale + kMarginFloor;
+        const double highest_value = scratch.upper.max_value(slope);
+        const double lowest_value = -scratch.lower.max_value(-slope);
+        const double highest = highest_value - intercept;
+        const double lowest = lowest_value - intercept;
         bool passes;
         if (highest <= band - margin && lowest >= -band + margin) {
             passes = true;
@@ -280,10 +380,23 @@ inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, do
                               : least_squares_line_passes(w, slope, sums.intercept(), i, band);
         }
         if (!passes) break;
+        bounds.reset(slope, highest_value, lowest_value,
+                     kQueryRounding * static_cast<double>(i + 1) * scale);
         choice.slope = slope;
         choice.intervals = static_cast<std::uint32_t>(i);
     }
+    choice.bound_passes = bound_passes;
     return choice;
+}
+
+inline WindowChoice bestfit_incremental(const SeriesWindow& w, BandTest test, double band,
+                                        BestFitScratch& scratch,
+                                        std::size_t plain_windows = kPlainWindows) {
+    return test == BandTest::anchored_at_newest
+               ? bestfit_incremental_for<BandTest::anchored_at_newest>(w, band, scratch,
+                                                                       plain_windows)
+               : bestfit_incremental_for<BandTest::least_squares_line>(w, band, scratch,
+                                                                       plain_windows);
 }
 
 }  // namespace estbench::foaw

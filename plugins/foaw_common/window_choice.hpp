@@ -15,7 +15,8 @@ namespace estbench::foaw {
 struct WindowChoice {
     double slope = 0.0;             // units of the series per second
     std::uint32_t intervals = 1;    // window length i: samples x_k .. x_{k-i}
-    std::uint32_t exact_checks = 0; // incremental end-fit only: windows decided by the plain test
+    std::uint32_t exact_checks = 0; // incremental methods only: windows decided by the plain test
+    std::uint32_t bound_passes = 0; // incremental best-fit only: windows passed on running bounds
 };
 
 // Residual of sample j from the line through (t_k, x_k) with the given slope:

@@ -221,12 +221,19 @@ TEST(FoawWindow, IncrementalEqualsPlainOnNoisyIrregularData) {
     }
 }
 
+// What the incremental best-fit did beyond its plain windows, summed over a sequence: windows
+// passed on the running bounds alone, windows that queried the hulls, and windows handed to the
+// plain test.
+struct BestFitPaths {
+    std::uint64_t bound_passes = 0, hull_queries = 0, exact_checks = 0;
+};
+
 // Runs the plain and the incremental best-fit at every sample of a sequence (oldest-first), for
-// both band tests, and returns the windows the incremental one handed to the plain test.
-std::uint64_t expect_bestfit_identical(const std::vector<double>& times,
-                                       const std::vector<double>& values, std::size_t cap,
-                                       double d) {
-    std::uint64_t exact_checks = 0;
+// both band tests, and counts the incremental one's paths.
+BestFitPaths expect_bestfit_identical(const std::vector<double>& times,
+                                      const std::vector<double>& values, std::size_t cap,
+                                      double d) {
+    BestFitPaths paths;
     BestFitScratch scratch;
     std::vector<double> newest_first, dt;
     for (std::size_t k = 1; k < values.size(); ++k) {
@@ -253,13 +260,26 @@ std::uint64_t expect_bestfit_identical(const std::vector<double>& times,
                     << "k = " << k << ", test " << int(test) << ", plain up to " << plain_windows;
                 // Bit for bit (EXPECT_EQ on doubles is ==; the slope is never NaN here).
                 EXPECT_EQ(plain.slope, fast.slope) << "k = " << k << ", test " << int(test);
-                if (plain.intervals != fast.intervals) return exact_checks;
-                exact_checks += fast.exact_checks;
+                if (plain.intervals != fast.intervals) return paths;
+                // Windows past the plain ones: every one that passed, and the one that failed.
+                const std::size_t plain_last = std::min(n, plain_windows);
+                const std::size_t beyond =
+                    fast.intervals < plain_last || plain_last == n
+                        ? 0
+                        : fast.intervals - plain_last + (fast.intervals < n ? 1 : 0);
+                paths.bound_passes += fast.bound_passes;
+                paths.hull_queries += beyond - fast.bound_passes;
+                paths.exact_checks += fast.exact_checks;
               }
             }
         }
     }
-    return exact_checks;
+    return paths;
+}
+
+std::ostream& operator<<(std::ostream& out, const BestFitPaths& p) {
+    return out << p.bound_passes << " windows passed on the bounds, " << p.hull_queries
+               << " queried the hulls, " << p.exact_checks << " decided by the plain test";
 }
 
 // Every window of every method: the hulls' answer agrees with the plain test.
@@ -275,9 +295,12 @@ TEST(FoawWindow, BestFitIncrementalEqualsPlainOnNoisyJitteredGappedData) {
         values[k] = 2.5 * std::sin(3.1 * t) + 0.4 * std::sin(17.0 * t) + 0.026 * (2 * uniform() - 1);
     }
     for (std::size_t cap : {16u, 64u, 256u}) {
-        const std::uint64_t checks = expect_bestfit_identical(times, values, cap, 0.026);
-        std::cout << "best-fit, noisy, cap " << cap << ": " << checks
-                  << " windows decided by the plain test\n";
+        const BestFitPaths paths = expect_bestfit_identical(times, values, cap, 0.026);
+        std::cout << "best-fit, noisy, cap " << cap << ": " << paths << "\n";
+        if (cap > kPlainWindows) {  // both ways past the plain windows, and the switches between
+            EXPECT_GT(paths.bound_passes, 0u);
+            EXPECT_GT(paths.hull_queries, 0u);
+        }
     }
 }
 
@@ -291,7 +314,12 @@ TEST(FoawWindow, BestFitIncrementalEqualsPlainOnSmoothCurves) {
         values[k] = -1.2 + 0.8 * times[k] * times[k] + 0.05 * std::cos(9.0 * times[k]);
     }
     for (double d : {1e-9, 1e-7, 1e-5})
-        for (std::size_t cap : {16u, 256u}) expect_bestfit_identical(times, values, cap, d);
+        for (std::size_t cap : {16u, 256u}) {
+            const BestFitPaths paths = expect_bestfit_identical(times, values, cap, d);
+            std::cout << "best-fit, smooth, d = " << d << ", cap " << cap << ": " << paths << "\n";
+            EXPECT_GT(paths.bound_passes, 0u);
+            EXPECT_GT(paths.hull_queries, 0u);
+        }
 }
 
 // Encoder-like data on dyadic grids: residuals land exactly on the band edge, which only the
@@ -308,7 +336,7 @@ TEST(FoawWindow, BestFitIncrementalEqualsPlainOnQuantizedData) {
     }
     std::uint64_t checks = 0;
     for (std::size_t cap : {16u, 64u, 256u})
-        checks += expect_bestfit_identical(times, values, cap, 0x1p-13);
+        checks += expect_bestfit_identical(times, values, cap, 0x1p-13).exact_checks;
     EXPECT_GT(checks, 0u) << "the edge cases were never exercised";
     std::cout << "best-fit, quantized: " << checks << " windows decided by the plain test\n";
     // Quantized steady motion (a ramp rounded to the grid): long windows, many ties.
