@@ -48,7 +48,8 @@
 // Running bounds: most windows pass far inside the band, and a pass needs only an upper bound
 // on the maximum and a lower bound on the minimum, not the extremes themselves. Going from
 // window i-1 to window i the slope changes by b_i - b_{i-1}, and every sample already covered
-// has an age 0 <= dt_j <= dt_p (p: the previous window's newest sample; ages grow with j), so
+// has an age 0 <= dt_j <= dt_p (p: the previous window's newest sample; the ages
+// fl(t_k - t_{k-j}) do not decrease with j, as rounding is monotone), so
 //   max_j (xi_j + b_i dt_j) <= max_j (xi_j + b_{i-1} dt_j) + max(0, (b_i - b_{i-1}) dt_p),
 // and the same downwards for the minimum; the window's one new sample is then taken in with
 // its own value. The bounds start at the first hull window from that window's samples, and
