@@ -178,7 +178,6 @@ int run_cell(const CellJob& job, int report_fd) {
         measure_error = std::string("measuring the cell's log failed: ") + e.what();
     }
 
-
     const KeepRule& keep = plan.matrix.keep;
     const TimeWindow window{keep.window_begin_s, keep.window_end_s};
     const double timeout_s = plan.matrix.timeout_s;

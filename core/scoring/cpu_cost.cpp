@@ -37,10 +37,10 @@ void check_percentile(double p) {
 
 double percentile(std::span<const double> values, double p) {
     check_percentile(p);
-    std::vector<double> sorted(values.begin(), values.end());
-    if (std::any_of(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }))
+    std::vector<double> copy(values.begin(), values.end());
+    if (std::any_of(copy.begin(), copy.end(), [](double v) { return std::isnan(v); }))
         throw std::invalid_argument("percentile of values that include NaN");
-    return selected_percentile(sorted, p);
+    return selected_percentile(copy, p);
 }
 
 namespace {

@@ -46,16 +46,9 @@ struct LaneWeights {
 };
 
 LaneWeights broadcast(const HermiteWeights& w) {
-    LaneWeights out;
-    out.base = Lanes{w.base, w.base, w.base, w.base};
-    out.q_difference = Lanes{w.q_difference, w.q_difference, w.q_difference, w.q_difference};
-    out.velocity_start = Lanes{w.velocity_start, w.velocity_start, w.velocity_start, w.velocity_start};
-    out.acceleration_start = Lanes{w.acceleration_start, w.acceleration_start,
-                                   w.acceleration_start, w.acceleration_start};
-    out.velocity_end = Lanes{w.velocity_end, w.velocity_end, w.velocity_end, w.velocity_end};
-    out.acceleration_end = Lanes{w.acceleration_end, w.acceleration_end, w.acceleration_end,
-                                 w.acceleration_end};
-    return out;
+    const auto splat = [](double x) { return Lanes{x, x, x, x}; };
+    return {splat(w.base),           splat(w.q_difference), splat(w.velocity_start),
+            splat(w.acceleration_start), splat(w.velocity_end), splat(w.acceleration_end)};
 }
 
 // Four intervals' data, one interval per lane.

@@ -257,6 +257,11 @@ inline bool plain_windows_pass(const SeriesWindow& w, BandTest test, double band
 // Bounds on the extremes max_j / min_j (xi_j + b dt_j) over the samples a window's test covers,
 // carried from one window to the next without a hull query (see "Running bounds" above).
 struct RunningBounds {
+    // 8 u per rounded magnitude: each step rounds a handful of times and the sum of these terms
+    // rounds too (relative error far below 2); from the hulls, 8 u per vertex, above their
+    // 2 u S each.
+    static constexpr double kRounding = 0x1p-50;
+
     bool known = false;
     double slope = 0.0;         // the window's slope b they hold for
     double upper = 0.0;         // upper + error >= the exact maximum
@@ -267,9 +272,6 @@ struct RunningBounds {
     // `previous_age_s`, move by (b_i - b_{i-1}) age; `newest` = xi + b_i dt of the one sample
     // the window adds.
     void advance(double slope_i, double previous_age_s, double newest, double newest_age_s) {
-        // 8 u per rounded magnitude: each step rounds a handful of times, and the sum of these
-        // terms rounds too (relative error far below 2).
-        constexpr double kRounding = 0x1p-50;
         const double shift = (slope_i - slope) * previous_age_s;
         const double raised = upper + std::max(shift, 0.0);
         const double lowered = lower + std::min(shift, 0.0);
@@ -291,7 +293,7 @@ struct RunningBounds {
             highest = std::max(highest, v);
             lowest = std::min(lowest, v);
         }
-        reset(slope_i, highest, lowest, 0x1p-50 * scale);
+        reset(slope_i, highest, lowest, kRounding * scale);
     }
 
     // From the hulls' answers for window i (within 2 u S per vertex of the exact extremes).
@@ -312,7 +314,6 @@ WindowChoice bestfit_incremental_for(const SeriesWindow& w, double band, BestFit
     // 2^-40 = 8192 u: the relative margin per window sample. The floor covers subnormals.
     constexpr double kMarginScale = 0x1p-40;
     constexpr double kMarginFloor = 1e-300;
-    constexpr double kQueryRounding = 0x1p-50;  // 8 u per vertex: above the hulls' 2 u S each
     constexpr bool anchored = test == BandTest::anchored_at_newest;
     const double x_newest = w.value[0];
     const double position_scale = anchored ? 2.0 * std::fabs(x_newest) : 0.0;
@@ -335,7 +336,6 @@ WindowChoice bestfit_incremental_for(const SeriesWindow& w, double band, BestFit
     for (std::size_t j = next_point; j < (anchored ? plain_last : plain_last + 1); ++j)
         spread = std::max(spread, std::fabs(w.value[j] - x_newest));
     RunningBounds bounds;
-    std::uint32_t bound_passes = 0;
     for (std::size_t i = plain_last + 1; i <= w.intervals; ++i) {  // i >= 2
         const double slope = sums.add(-w.dt[i], w.value[i] - x_newest, i);
         // The hulls decide with an intercept within 2 ulps of the plain test's (2 u |a_i|,
@@ -354,7 +354,7 @@ WindowChoice bestfit_incremental_for(const SeriesWindow& w, double band, BestFit
             bounds.start(w.value, w.dt, anchored ? 1 : 0, newest_tested, x_newest, slope, scale);
         if (bounds.upper - intercept + bounds.error <= band - margin &&
             bounds.lower - intercept - bounds.error >= -band + margin) {
-            ++bound_passes;
+            ++choice.bound_passes;
             choice.slope = slope;
             choice.intervals = static_cast<std::uint32_t>(i);
             continue;
@@ -382,11 +382,10 @@ WindowChoice bestfit_incremental_for(const SeriesWindow& w, double band, BestFit
         }
         if (!passes) break;
         bounds.reset(slope, highest_value, lowest_value,
-                     kQueryRounding * static_cast<double>(i + 1) * scale);
+                     RunningBounds::kRounding * static_cast<double>(i + 1) * scale);
         choice.slope = slope;
         choice.intervals = static_cast<std::uint32_t>(i);
     }
-    choice.bound_passes = bound_passes;
     return choice;
 }
 

@@ -221,10 +221,7 @@ private:
     // estimate is written in the same pass.
     template <bool kVariances>
     void correct_joints(double dt, const Vector<N>& gain, const double* y, Estimate& estimate) {
-        const Matrix<N>& posterior = track_.covariance();
-        double p2 = acceleration_variance_;
-        if constexpr (N >= 3) p2 = posterior(2, 2);
-        Step step{step_powers<N>(dt), {}, 1.0 / dt, posterior(0, 0), posterior(1, 1), p2};
+        Step step{step_powers<N>(dt), {}, 1.0 / dt, reported_variances()};
         for (int i = 0; i < N; ++i) step.gain[static_cast<std::size_t>(i)] = gain[i];
         double* x[4] = {};
         for (int i = 0; i < N; ++i) x[i] = state_[static_cast<std::size_t>(i)].data();
@@ -240,8 +237,16 @@ private:
         std::array<double, N> powers;  // 1, dt, dt^2/2, dt^3/6
         std::array<double, N> gain;
         double inverse_dt;
-        double p0, p1, p2;  // the reported variances of angle, velocity, acceleration
+        std::array<double, 3> variances;  // reported_variances()
     };
+
+    // The variances reported for angle, velocity and acceleration (the same for every joint).
+    std::array<double, 3> reported_variances() const {
+        const Matrix<N>& posterior = track_.covariance();
+        double acceleration = acceleration_variance_;
+        if constexpr (N >= 3) acceleration = posterior(2, 2);
+        return {posterior(0, 0), posterior(1, 1), acceleration};
+    }
 
     // The loop itself, with every array a restrict parameter (GCC honours restrict on
     // parameters, not on local pointers): the state, the sample and the host's output blocks
@@ -258,7 +263,7 @@ private:
                                   double* __restrict out_acceleration_variance) {
         const std::array<double, N> c = step.powers;
         const std::array<double, N> k = step.gain;
-        const double p0 = step.p0, p1 = step.p1, p2 = step.p2;
+        const double p0 = step.variances[0], p1 = step.variances[1], p2 = step.variances[2];
         for (std::size_t j = 0; j < joints; ++j) {
             double angle_after, velocity_after, acceleration_after;
             if constexpr (N == 2) {
@@ -302,23 +307,15 @@ private:
         const std::size_t joints = state_[0].size();
         for (std::size_t c = 0; c < joints; ++c) {
             estimate.position_rad[c] = state_[0][c];
-            estimate.velocity_rad_s[c] = state_[1][c];
-        }
-        for (std::size_t c = 0; c < joints; ++c) {
-            if constexpr (N >= 3)
-                estimate.acceleration_rad_s2[c] = state_[2][c];
-            else
-                estimate.acceleration_rad_s2[c] = 0.0;
+            estimate.velocity_rad_s[c] = 0.0;
+            estimate.acceleration_rad_s2[c] = 0.0;
         }
         if (estimate.position_variance.empty()) return;
-        const Matrix<N>& posterior = track_.covariance();
-        const double p0 = posterior(0, 0), p1 = posterior(1, 1);
-        double p2 = acceleration_variance_;
-        if constexpr (N >= 3) p2 = posterior(2, 2);
+        const std::array<double, 3> p = reported_variances();
         for (std::size_t c = 0; c < joints; ++c) {
-            estimate.position_variance[c] = p0;
-            estimate.velocity_variance[c] = p1;
-            estimate.acceleration_variance[c] = p2;
+            estimate.position_variance[c] = p[0];
+            estimate.velocity_variance[c] = p[1];
+            estimate.acceleration_variance[c] = p[2];
         }
     }
 
