@@ -50,8 +50,11 @@ EstimateInstants thinned(const EstimateInstants& instants, std::size_t stride) {
 }
 
 // The grid point with the least mean squared error of each series, truth linearly
-// interpolated between its reports. Estimates outer, shifts inner: the truth rows one estimate
-// needs (its time minus the whole range) stay in cache for the next.
+// interpolated between its reports. Estimates outer, shifts inner. The grid's points lie a
+// coarse step apart (43 reports at 10 kHz) and consecutive estimates of the subset further, so
+// nearly every point's truth rows are a cache miss (60 % of this function's time, one after
+// the other): each point's rows are prefetched a few points ahead, so that the misses overlap,
+// with the next estimate's locations found one estimate ahead for the last points.
 std::vector<double> coarse_minima(const ScoringTruth& truth, const EstimateInstants& subset,
                                   const std::vector<DelaySeries>& series, std::size_t stride,
                                   const CoarseGrid& grid) {
@@ -60,32 +63,58 @@ std::vector<double> coarse_minima(const ScoringTruth& truth, const EstimateInsta
     const TruthInterpolator& dense = truth.interpolator();
     std::vector<double> sums(points * count, 0.0);  // [shift][series]
     std::vector<double> estimates(count);
-    const auto accumulate = [&](std::size_t g, const TruthLocation& location) {
-        double* out = sums.data() + g * count;
-        for (std::size_t n = 0; n < count; ++n) {
-            const int r = series[n].derivative_order;
-            const double x0 = truth.knot(series[n].joint, location.interval, r);
-            const double x1 = truth.knot(series[n].joint, location.interval + 1, r);
-            const double error = estimates[n] - (x0 + location.s * (x1 - x0));
-            out[n] += error * error;
-        }
-    };
+    bool order_used[3] = {false, false, false};
+    for (const DelaySeries& s : series) order_used[s.derivative_order] = true;
     const bool uniform = dense.uniform();
     const double inverse_h = 1.0 / dense.report_step_s();
     const double last_interval = static_cast<double>(dense.report_count() - 2);
-    for (std::size_t k = 0; k < subset.count; ++k) {
-        for (std::size_t n = 0; n < count; ++n) estimates[n] = series[n].estimates.at(k * stride);
+    const auto locate = [&](double t, std::size_t g) -> TruthLocation {
+        if (!uniform) return dense.locate(t - grid.taus[g]);
+        // Uniform reports: the location is arithmetic (a coarse pass needs no exact ends).
+        const double u = (t - grid.taus[g] - dense.start_s()) * inverse_h;
+        const double i = std::clamp(std::floor(u), 0.0, last_interval);
+        return {static_cast<std::size_t>(i), std::clamp(u - i, 0.0, 1.0)};
+    };
+    // Locations of estimate k (current) and k + 1 (next), one per grid point.
+    std::vector<TruthLocation> current(points), next(points);
+    const auto locate_all = [&](std::size_t k, std::vector<TruthLocation>& out) {
         const double t = subset.at(k);
+        for (std::size_t g = 0; g < points; ++g) out[g] = locate(t, g);
+    };
+    const std::size_t row_bytes = truth.joint_count() * sizeof(double);
+    // A point's rows are fetched while the point kPrefetchDistance points before it is summed
+    // (about a memory latency ahead); all of an estimate's at once would not fit the level-1
+    // cache. Written in the loop: GCC deletes calls to a function that only prefetches.
+    constexpr std::size_t kPrefetchDistance = 8;
+    if (subset.count > 0) locate_all(0, current);
+    for (std::size_t k = 0; k < subset.count; ++k) {
+        const bool last = k + 1 == subset.count;
+        if (!last) locate_all(k + 1, next);
+        for (std::size_t n = 0; n < count; ++n) estimates[n] = series[n].estimates.at(k * stride);
         for (std::size_t g = 0; g < points; ++g) {
-            if (!uniform) {
-                accumulate(g, dense.locate(t - grid.taus[g]));
-                continue;
+            const std::size_t ahead = g + kPrefetchDistance;
+            const TruthLocation* fetch = ahead < points ? &current[ahead]
+                                         : !last && ahead - points < points ? &next[ahead - points]
+                                                                           : nullptr;
+            for (int r = 0; r < 3 && fetch != nullptr; ++r) {
+                if (!order_used[r]) continue;
+                // Both reports of the interval: two rows, at most three cache lines.
+                const char* first = reinterpret_cast<const char*>(truth.knots(fetch->interval, r));
+                __builtin_prefetch(first);
+                __builtin_prefetch(first + 64);
+                __builtin_prefetch(first + 2 * row_bytes - 1);
             }
-            // Uniform reports: the location is arithmetic (a coarse pass needs no exact ends).
-            const double u = (t - grid.taus[g] - dense.start_s()) * inverse_h;
-            const double i = std::clamp(std::floor(u), 0.0, last_interval);
-            accumulate(g, {static_cast<std::size_t>(i), std::clamp(u - i, 0.0, 1.0)});
+            const TruthLocation& location = current[g];
+            double* out = sums.data() + g * count;
+            for (std::size_t n = 0; n < count; ++n) {
+                const int r = series[n].derivative_order;
+                const double x0 = truth.knot(series[n].joint, location.interval, r);
+                const double x1 = truth.knot(series[n].joint, location.interval + 1, r);
+                const double error = estimates[n] - (x0 + location.s * (x1 - x0));
+                out[n] += error * error;
+            }
         }
+        current.swap(next);
     }
     std::vector<double> best_tau(count, not_found);
     for (std::size_t n = 0; n < count; ++n) {

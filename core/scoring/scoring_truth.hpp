@@ -42,6 +42,10 @@ public:
     double knot(std::size_t joint, std::size_t report, int derivative_order) const {
         return rows_[derivative_order][report * joints_ + joint];
     }
+    // The row of every joint's q, qd or qdd at report i (joint_count() values).
+    const double* knots(std::size_t report, int derivative_order) const {
+        return rows_[derivative_order] + report * joints_;
+    }
     IntervalData interval(std::size_t joint, std::size_t interval) const {
         const double* q = column(joint, 0) + interval;
         const double* qd = column(joint, 1) + interval;
