@@ -13,6 +13,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/syscall.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -146,6 +147,7 @@ ChildProcess ChildProcess::start(const std::function<int(int fd)>& body,
     ::close(ends[1]);
     ::fcntl(ends[0], F_SETFL, ::fcntl(ends[0], F_GETFL) | O_NONBLOCK);
     ChildProcess child(pid, ends[0]);
+    child.exit_fd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));  // Linux 5.3
     child.start_virtual_bytes_ = start_virtual;
     child.start_resident_bytes_ = start_resident;
     return child;
@@ -160,8 +162,10 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
             finish(false);
         }
         close_pipe();
+        close_exit_fd();
         pid_ = other.pid_;
         fd_ = other.fd_;
+        exit_fd_ = other.exit_fd_;
         output_ = std::move(other.output_);
         lines_taken_ = other.lines_taken_;
         killed_ = other.killed_;
@@ -169,6 +173,7 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
         start_resident_bytes_ = other.start_resident_bytes_;
         other.pid_ = -1;
         other.fd_ = -1;
+        other.exit_fd_ = -1;
     }
     return *this;
 }
@@ -179,11 +184,17 @@ ChildProcess::~ChildProcess() {
         finish(false);
     }
     close_pipe();
+    close_exit_fd();
 }
 
 void ChildProcess::close_pipe() {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
+}
+
+void ChildProcess::close_exit_fd() {
+    if (exit_fd_ >= 0) ::close(exit_fd_);
+    exit_fd_ = -1;
 }
 
 bool ChildProcess::read_available() {
@@ -236,7 +247,10 @@ ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_po
     while (true) {
         const bool open = read_available();
         if (has_exited()) break;
-        int wait_ms = open ? 100 : 5;  // an exit is polled: the pipe may stay open after it
+        // The pipe closes a little before the exit (and a process the child forked may keep it
+        // open after): without a pidfd the exit is polled. A 5 ms poll here, after nearly every
+        // run, was 4 % of the speed matrix's wall time.
+        int wait_ms = open || exit_fd_ >= 0 ? 100 : 1;
         if (deadline) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
                 *deadline - std::chrono::steady_clock::now());
@@ -246,9 +260,12 @@ ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_po
             }
             wait_ms = static_cast<int>(std::min<long long>(left.count() + 1, wait_ms));
         }
-        if (open) {
-            pollfd p{fd_, POLLIN, 0};
-            const int ready = ::poll(&p, 1, wait_ms);
+        pollfd p[2];
+        nfds_t count = 0;
+        if (open) p[count++] = {fd_, POLLIN, 0};
+        if (exit_fd_ >= 0) p[count++] = {exit_fd_, POLLIN, 0};
+        if (count > 0) {
+            const int ready = ::poll(p, count, wait_ms);
             if (ready < 0 && errno != EINTR) break;
         } else {
             std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
@@ -279,6 +296,7 @@ ChildOutcome ChildProcess::finish(bool timed_out) {
     } while (done < 0 && errno == EINTR);
     pid_ = -1;
     close_pipe();
+    close_exit_fd();
     outcome.max_resident_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // KiB
     outcome.cpu_time_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);

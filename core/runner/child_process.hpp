@@ -90,10 +90,14 @@ private:
     ChildProcess(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
     bool has_exited() const;  // the child is a zombie (waitid WNOWAIT: not reaped yet)
     void close_pipe();
+    void close_exit_fd();
     ChildOutcome finish(bool timed_out);
 
     pid_t pid_ = -1;
     int fd_ = -1;
+    // A pidfd, readable once the child has exited, so that wait() sleeps until then (-1 where
+    // the kernel has none: the exit is then polled every millisecond).
+    int exit_fd_ = -1;
     std::string output_;
     std::size_t lines_taken_ = 0;  // offset in output_ up to which lines were taken
     bool killed_ = false;

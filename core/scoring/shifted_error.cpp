@@ -110,7 +110,13 @@ struct GridRun {
     std::size_t stride;
     const LaneWeights* w0;
     const LaneWeights* w1;
+    // Whether the block's reports lie far apart (a thinned subset, or a low sampling rate):
+    // each estimate's truth is then a cache miss the hardware does not foresee, so it is
+    // fetched kSparseLead estimates ahead.
+    bool sparse;
 };
+
+constexpr std::size_t kSparseLead = 8;
 
 template <bool WithDerivatives>
 [[gnu::always_inline]] inline std::size_t grid_quads_body(Sums& sums, const GridRun& run) {
@@ -120,6 +126,16 @@ template <bool WithDerivatives>
         std::int64_t i[4];
         for (int l = 0; l < 4; ++l) i[l] = run.reports[k + l] + run.shift;
         if (!(i[0] >= 0 && i[3] <= run.last_interval)) break;  // reports increase
+        if (run.sparse && k + kSparseLead + 3 < run.count)
+            for (std::size_t l = k + kSparseLead; l < k + kSparseLead + 4; ++l) {
+                const std::int64_t ahead = run.reports[l] + run.shift;
+                if (ahead < 0 || ahead > run.last_interval) continue;
+                // Each column's two reports: one cache line, or two.
+                for (const double* column : {run.q, run.qd, run.qdd}) {
+                    __builtin_prefetch(column + ahead);
+                    __builtin_prefetch(column + ahead + 1);
+                }
+            }
         const std::size_t at[4] = {static_cast<std::size_t>(i[0]), static_cast<std::size_t>(i[1]),
                                    static_cast<std::size_t>(i[2]), static_cast<std::size_t>(i[3])};
         const IntervalLanes data = i[3] == i[0] + 3
@@ -278,6 +294,8 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
             // On the grid, within 1e-6 steps of a whole number >= 0: truncating x + 0.5 is
             // llround's answer without its library call.
             reports[k - k0] = static_cast<std::int64_t>((instants.at(k) - start_s) * inverse_h + 0.5);
+        // Far apart: more than two reports per estimate on average.
+        const bool sparse = reports[k1 - k0 - 1] - reports[0] > 2 * static_cast<std::int64_t>(k1 - k0);
         for (std::size_t n = 0; n < series.size(); ++n) {
             const ShiftedSeries& one = series[n];
             const GridShift& shift = shifts[n];
@@ -291,7 +309,8 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
                               one.estimates.values + k0 * one.estimates.stride,
                               one.estimates.stride,
                               &shift.lanes0,
-                              &shift.lanes1};
+                              &shift.lanes1,
+                              sparse};
             Sums own = sums[n];
             std::size_t k = k0 + grid_quads<WithDerivatives>(own, run);
             for (; k < k1; ++k) {  // the rest of the block (its ends, or near the truth's ends)

@@ -135,7 +135,7 @@ TEST(ChildProcess, ACpuBoundChildStopsAtItsCpuLimit) {
     ChildProcess child = ChildProcess::start(
         [](int) {
             volatile unsigned long spin = 0;
-            while (true) ++spin;
+            while (true) spin = spin + 1;
             return 0;
         },
         {}, limits);
