@@ -249,7 +249,7 @@ ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_po
         if (has_exited()) break;
         // The pipe closes a little before the exit (and a process the child forked may keep it
         // open after): without a pidfd the exit is polled. A 5 ms poll here, after nearly every
-        // run, was 4 % of the speed matrix's wall time.
+        // run, was 7 % of the speed matrix's wall time.
         int wait_ms = open || exit_fd_ >= 0 ? 100 : 1;
         if (deadline) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
