@@ -12,7 +12,8 @@
 //     on the bracket (bisection when a step leaves it).
 //  3. Full refinement: the same iterations on every estimate, from the subset's minimum, until
 //     a step is below tolerance_s or could lower f by less than relative_tolerance of it
-//     (typically two or three sweeps).
+//     (in the speed matrix's 10 kHz runs, seed 1: 5.7 sweeps per series on average, 15.5 per
+//     run, most of them for a few series).
 // Every series (joint x quantity) is refined in the same sweeps, each at its own shift.
 // See docs/metrics.md (Delay).
 #pragma once
