@@ -248,8 +248,8 @@ ChildOutcome ChildProcess::wait(std::optional<std::chrono::steady_clock::time_po
         const bool open = read_available();
         if (has_exited()) break;
         // The pipe closes a little before the exit (and a process the child forked may keep it
-        // open after): without a pidfd the exit is polled. A 5 ms poll here, after nearly every
-        // run, was 7 % of the speed matrix's wall time.
+        // open after): without a pidfd the exit is polled. A 5 ms poll here cost the speed
+        // matrix about 7 % of its wall time.
         int wait_ms = open || exit_fd_ >= 0 ? 100 : 1;
         if (deadline) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
