@@ -170,12 +170,6 @@ std::vector<JointScore> score_estimates(const ScoringTruth& prepared,
     std::vector<StillPeriodScore> still;
     for (std::size_t j = 0; j < joints; ++j) still.emplace_back(prepared.rest_intervals(j, options.rest));
     std::vector<double> q(joints), qd(joints), qdd(joints);
-    // On the grid, every (t - start) / h is within 1e-6 of a whole number >= 0: truncating it
-    // plus 0.5 is llround's answer without its library call.
-    const double inverse_h = 1.0 / dense.report_step_s();
-    const auto report_of = [&](std::size_t k) {
-        return static_cast<std::size_t>((scored_times[k] - dense.start_s()) * inverse_h + 0.5);
-    };
     // Estimates more than a few reports apart read their truth rows a page or more apart,
     // which the hardware does not foresee: fetched kTruthLead estimates ahead.
     constexpr std::size_t kTruthLead = 8;
@@ -185,14 +179,14 @@ std::vector<JointScore> score_estimates(const ScoringTruth& prepared,
         const double* truth_acceleration;
         if (on_grid) {
             if (k + kTruthLead < count) {
-                const std::size_t ahead = report_of(k + kTruthLead);
+                const std::size_t ahead = dense.grid_report(scored_times[k + kTruthLead]);
                 for (const JointMatrix* m : {&truth.velocity_rad_s, &truth.acceleration_rad_s2}) {
                     const char* row = reinterpret_cast<const char*>(m->row_data(ahead));
                     __builtin_prefetch(row);  // and the row's end, often on the next line
                     __builtin_prefetch(row + joints * sizeof(double) - 1);
                 }
             }
-            const std::size_t report = report_of(k);
+            const std::size_t report = dense.grid_report(scored_times[k]);
             truth_velocity = truth.velocity_rad_s.row_data(report);
             truth_acceleration = truth.acceleration_rad_s2.row_data(report);
         } else {

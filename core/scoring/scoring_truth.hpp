@@ -40,7 +40,7 @@ public:
     // (q, qd, qdd) of `joint` at report i: derivative_order 0, 1, 2, read from the row-major
     // series: the coarse delay grid reads every joint at one report at a time.
     double knot(std::size_t joint, std::size_t report, int derivative_order) const {
-        return rows_[derivative_order][report * joints_ + joint];
+        return knots(report, derivative_order)[joint];
     }
     // The row of every joint's q, qd or qdd at report i (joint_count() values).
     const double* knots(std::size_t report, int derivative_order) const {

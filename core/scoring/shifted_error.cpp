@@ -271,8 +271,6 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
         return;
     }
     const double h = dense.report_step_s();
-    const double inverse_h = 1.0 / h;
-    const double start_s = dense.start_s();
     std::vector<GridShift> shifts(series.size());
     for (std::size_t n = 0; n < series.size(); ++n) {
         const double u = -series[n].tau_s / h;
@@ -291,9 +289,7 @@ void sweep(const ScoringTruth& truth, const EstimateInstants& instants,
     for (std::size_t k0 = 0; k0 < instants.count; k0 += kBlock) {
         const std::size_t k1 = std::min(instants.count, k0 + kBlock);
         for (std::size_t k = k0; k < k1; ++k)
-            // On the grid, within 1e-6 steps of a whole number >= 0: truncating x + 0.5 is
-            // llround's answer without its library call.
-            reports[k - k0] = static_cast<std::int64_t>((instants.at(k) - start_s) * inverse_h + 0.5);
+            reports[k - k0] = static_cast<std::int64_t>(dense.grid_report(instants.at(k)));
         // Far apart: more than two reports per estimate on average.
         const bool sparse = reports[k1 - k0 - 1] - reports[0] > 2 * static_cast<std::int64_t>(k1 - k0);
         for (std::size_t n = 0; n < series.size(); ++n) {

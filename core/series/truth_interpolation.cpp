@@ -71,6 +71,7 @@ TruthInterpolator::TruthInterpolator(const KinematicSeries& truth)
     if (!std::isfinite(times_.front()) || !std::isfinite(times_.back()))
         throw TruthInterpolationError("the truth's report times are not finite");
     step_s_ = (times_.back() - times_.front()) / static_cast<double>(n - 1);
+    inverse_step_ = 1.0 / step_s_;
     uniform_ = true;
     for (std::size_t i = 0; i < n && uniform_; ++i)
         uniform_ = std::abs(times_[i] - (times_.front() + static_cast<double>(i) * step_s_)) <=

@@ -119,6 +119,12 @@ public:
     // Mean report step (the exact step when uniform()).
     double report_step_s() const { return step_s_; }
     double report_time_s(std::size_t i) const { return times_[i]; }
+    // The report whose time t_s is, for a uniform truth and t_s within 1e-6 steps of a report
+    // time (the caller's promise): truncating (t - start) / step + 0.5 is llround's answer
+    // there, without its library call or a division.
+    std::size_t grid_report(double t_s) const {
+        return static_cast<std::size_t>((t_s - times_.front()) * inverse_step_ + 0.5);
+    }
     double interval_step_s(std::size_t interval) const {
         return times_[interval + 1] - times_[interval];
     }
@@ -155,6 +161,7 @@ private:
     std::size_t joints_ = 0;
     bool uniform_ = false;
     double step_s_ = 0.0;
+    double inverse_step_ = 0.0;  // 1 / step_s_
 };
 
 }  // namespace estbench
