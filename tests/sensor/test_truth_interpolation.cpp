@@ -70,6 +70,25 @@ TEST(TruthInterpolation, ReportTimesGiveTheReportedValues) {
     }
 }
 
+// On the report grid, grid_report() is llround's report index: at every report time, and within
+// the grid's 1e-6-step tolerance either side of it (the first report included).
+TEST(TruthInterpolation, GridReportIsTheNearestReportOnTheGrid) {
+    const KinematicSeries truth = testing::sine_truth(testing::six_sines(), 10000.0, 15.0);
+    const TruthInterpolator interpolator(truth);
+    ASSERT_TRUE(interpolator.uniform());
+    const double h = interpolator.report_step_s();
+    for (std::size_t i = 0; i < truth.sample_count(); i += 997) {
+        const double t = truth.time_s[i];
+        for (double offset : {0.0, 1e-6 * h, -1e-6 * h}) {
+            if (i == 0 && offset < 0.0) continue;
+            EXPECT_EQ(interpolator.grid_report(t + offset), i) << "report " << i << ", offset " << offset;
+            EXPECT_EQ(interpolator.grid_report(t + offset),
+                      static_cast<std::size_t>(std::llround((t + offset - interpolator.start_s()) / h)));
+        }
+    }
+    EXPECT_EQ(interpolator.grid_report(truth.time_s.back()), truth.sample_count() - 1);
+}
+
 // A quintic polynomial is reproduced (up to rounding) whatever the report times: here uneven.
 TEST(TruthInterpolation, ReproducesAQuinticOnUnevenReports) {
     const auto p = [](double t, int r) {
