@@ -34,6 +34,27 @@ sensors:
   jaco2_encoder:
     quantization:
       counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]
+  # Sensors the answer must also hold for (issue 25), each at the rates where it is real, so
+  # that every rate has three or four sensors to leave out and the run stays under 30 minutes.
+  # A coarse absolute encoder: 13 bits a turn (7.67e-4 rad a count), Gaussian read noise of
+  # 1e-4 rad and 0.5 % of samples lost in bursts of 2 on average (a magnetic or low-cost
+  # optical encoder on a fieldbus).
+  coarse_encoder:
+    noise: {kind: gaussian, sigma_rad: 1.0e-4}
+    quantization: {counts_per_turn: 8192}
+    drops: {probability: 0.005, burst_mean_samples: 2}
+    rates_hz: [100, 1000]
+  # Gaussian noise of 0.01 rad, no grid: a potentiometer or an absolute sensor at start-up.
+  gaussian_noise:
+    noise: {kind: gaussian, sigma_rad: 0.01}
+    rates_hz: [50, 500]
+  # The Jaco2's encoders on a ROS joint_states topic stamped with an error of up to +-1 ms
+  # (scenarios/sensors/ros_stamp_1ms.yaml), at the 100 Hz the Kinova driver publishes.
+  ros_stamp_1ms:
+    quantization:
+      counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]
+    stamp: {at: sample, error_s: 0.001}
+    rates_hz: [100]
 
 seeds: {count: 10, first: 1}    # seeds of the sensor's noise; 10 give the intervals meaning
 

@@ -6,7 +6,8 @@
 Every figure the README quotes from the default run comes from here (or from the CSV files it
 reads), so the README can be checked against the committed results: the class winners per
 rate and sensor, the headline cell, the Kalman family by order, robustness, the smoothers'
-ratios and the still-period (false motion at rest) table.
+ratios, the still-period (false motion at rest) table, and how far each (rate, sensor)'s pick
+lands from the best when the motion, the sensor or the rate is one it was not picked on.
 """
 import csv
 import math
@@ -153,6 +154,147 @@ def robustness(folder):
     print()
 
 
+def geomean(values):
+    values = [v for v in values if math.isfinite(v) and v > 0]
+    return math.exp(sum(math.log(v) for v in values) / len(values)) if values else math.nan
+
+
+def spearman(a, b):
+    """Spearman's rank correlation of two equally long lists (average ranks for ties)."""
+    def ranks(x):
+        order = sorted(range(len(x)), key=lambda i: x[i])
+        r = [0.0] * len(x)
+        i = 0
+        while i < len(order):
+            j = i
+            while j + 1 < len(order) and x[order[j + 1]] == x[order[i]]:
+                j += 1
+            for k in range(i, j + 1):
+                r[order[k]] = (i + j) / 2.0
+            i = j + 1
+        return r
+    if len(a) < 3:
+        return math.nan
+    ra, rb = ranks(a), ranks(b)
+    ma, mb = statistics.fmean(ra), statistics.fmean(rb)
+    cov = sum((x - ma) * (y - mb) for x, y in zip(ra, rb))
+    var = math.sqrt(sum((x - ma) ** 2 for x in ra) * sum((y - mb) ** 2 for y in rb))
+    return cov / var if var > 0 else math.nan
+
+
+def causal_values(rows, rate, sensor, protocol, metric, scenario=None, objective=None):
+    """{estimator: value} of causal rows of one cell (and scenario, and transfer source)."""
+    out = {}
+    for r in rows:
+        if (r["rate_hz"] == rate and r["sensor"] == sensor and r["protocol"] == protocol
+                and r["causal"] in ("1", "true") and (scenario is None or r["scenario"] == scenario)
+                and (objective is None or r["objective"] == objective)):
+            out.setdefault(r["estimator"], []).append(num(r[metric + "_mean"]))
+    return out
+
+
+def pick(rows, rate, sensor, metric, scenarios):
+    """The causal estimator with the lowest geometric mean of tuned_all values over `scenarios`,
+    and the geometric means of every estimator."""
+    means = {}
+    for s in scenarios:
+        for estimator, values in causal_values(rows, rate, sensor, "tuned_all", metric, s).items():
+            means.setdefault(estimator, []).extend(values)
+    means = {e: geomean(v) for e, v in means.items() if len(v) == len(scenarios)}
+    means = {e: v for e, v in means.items() if math.isfinite(v)}
+    return (min(means, key=means.get) if means else None), means
+
+
+def regret_cases(rows, metric):
+    """(kind, regret, rho) per left-out case: the pick made without the left-out motion, sensor
+    or rate, scored there with parameters from elsewhere, against the best causal estimator
+    there (tuned on the scored motion itself for LOSO; the cell's own tuned_all otherwise)."""
+    cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (float(c[0]), c[1]))
+    scenarios = sorted({r["scenario"] for r in rows})
+    cases = []
+    for rate, sensor in cells:
+        for s in scenarios:
+            others = [t for t in scenarios if t != s]
+            chosen, means = pick(rows, rate, sensor, metric, others)
+            scored = {e: v[0] for e, v in causal_values(rows, rate, sensor, "loso", metric, s).items()}
+            best = {e: v[0] for e, v in causal_values(rows, rate, sensor, "tuned_self", metric, s).items()}
+            if chosen in scored and best:
+                common = [e for e in means if e in scored]
+                cases.append(("scenario", scored[chosen] / min(best.values()),
+                              spearman([means[e] for e in common], [scored[e] for e in common])))
+        for protocol, kind in (("lo_sensor", "sensor"), ("lo_rate", "rate")):
+            sources = sorted({r["objective"] for r in rows if r["protocol"] == protocol
+                              and r["rate_hz"] == rate and r["sensor"] == sensor})
+            for objective in sources:
+                source = objective.split(":", 1)[1]
+                src_rate, src_sensor = (rate, source) if kind == "sensor" else (source, sensor)
+                chosen, means = pick(rows, src_rate, src_sensor, metric, scenarios)
+                for s in scenarios:
+                    scored = {e: v[0] for e, v in
+                              causal_values(rows, rate, sensor, protocol, metric, s, objective).items()}
+                    best = {e: v[0] for e, v in causal_values(rows, rate, sensor, "tuned_all", metric, s).items()}
+                    if chosen in scored and best:
+                        common = [e for e in means if e in scored]
+                        cases.append((kind, scored[chosen] / min(best.values()),
+                                      spearman([means[e] for e in common], [scored[e] for e in common])))
+    return cases
+
+
+def pick_regret(rows):
+    print("### The picks where they were not picked: regret and rank correlation\n")
+    print("Pick: per rate and sensor, the causal estimator with the lowest geometric mean of held-out "
+          "tuned_all RMSE over the motions. Regret: the pick's held-out RMSE where it was not picked "
+          "(a left-out motion, with LOSO parameters; another sensor at the same rate, or a "
+          "neighbouring rate, with that cell's tuned_all parameters) over the best causal "
+          "estimator's there. rho: Spearman's rank correlation of the causal ranking where picked "
+          "and where scored.\n")
+    print("| metric | left out | cases | regret median | regret worst | rho median | rho worst |")
+    print("|---|---|---:|---:|---:|---:|---:|")
+    for metric, label in (("vel_rmse", "velocity"), ("acc_rmse", "acceleration")):
+        cases = regret_cases(rows, metric)
+        for kind in ("scenario", "sensor", "rate"):
+            regrets = [c[1] for c in cases if c[0] == kind and math.isfinite(c[1])]
+            rhos = [c[2] for c in cases if c[0] == kind and math.isfinite(c[2])]
+            if regrets:
+                print(f"| {label} | {kind} | {len(regrets)} | {statistics.median(regrets):.2f} | "
+                      f"{max(regrets):.2f} | {g(statistics.median(rhos), 2) if rhos else '—'} | "
+                      f"{g(min(rhos), 2) if rhos else '—'} |")
+    print()
+
+
+def picks(rows):
+    print("### The pick per rate and sensor (causal, geometric mean over the motions)\n")
+    scenarios = sorted({r["scenario"] for r in rows})
+    cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (c[1], float(c[0])))
+    print("| sensor | rate (Hz) | velocity pick (geomean rad/s) | runner-up | acceleration pick (geomean rad/s²) |")
+    print("|---|---:|---|---|---|")
+    for rate, sensor in cells:
+        chosen, means = pick(rows, rate, sensor, "vel_rmse", scenarios)
+        if not chosen:
+            continue
+        ranked = sorted(means, key=means.get)
+        acc, acc_means = pick(rows, rate, sensor, "acc_rmse", scenarios)
+        second = f"{ranked[1]} {g(means[ranked[1]])}" if len(ranked) > 1 else "—"
+        print(f"| {sensor} | {rate} | {chosen} {g(means[chosen])} | {second} | "
+              f"{acc} {g(acc_means[acc]) if acc else '—'} |")
+    print()
+
+
+def at_bound(rows):
+    print("### Tuned values at an end of their search range (tuned_all)\n")
+    hits = [r for r in rows if r.get("at_bound") and r["protocol"] == "tuned_all"]
+    seen = set()
+    for r in hits:
+        key = (r["estimator"], r["rate_hz"], r["sensor"], r["at_bound"])
+        if key in seen:
+            continue
+        seen.add(key)
+        print(f"- {r['estimator']} at {r['rate_hz']} Hz, {r['sensor']}: {params_text(r)}: {r['at_bound']}")
+    if not hits:
+        print("- none" if "at_bound" in (rows[0] if rows else {}) else "- (no at_bound column)")
+    print()
+
+
 def still_periods(folder, scenario, sensor):
     """Sweep rows with rest: each estimator's best configuration by vel_rest_rmse."""
     print(f"### At rest: {scenario}, {sensor} (sweep; the configuration with the least "
@@ -240,6 +382,9 @@ def main():
     headline(rows, "pick_and_place", "50", "paper_uniform")
     kalman_orders(rows, folder)
     robustness(folder)
+    picks(rows)
+    pick_regret(rows)
+    at_bound(rows)
     claims(folder)
     for scenario in ("handover", "pick_and_place"):
         if any(r["scenario"] == scenario for r in rows):

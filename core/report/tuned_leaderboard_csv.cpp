@@ -25,9 +25,9 @@ std::size_t metric_index(const std::string& name) {
 }  // namespace
 
 std::string tuned_leaderboard_csv_header() {
-    std::string h = "scenario,rate_hz,sensor,causal,protocol,rank,estimator,params,objective,trained_on,"
-                    "training_seeds,held_out_seeds,search_space,tuning_metric,training_value,evaluations,"
-                    "runs,failed";
+    std::string h = "scenario,rate_hz,sensor,causal,protocol,rank,estimator,params,at_bound,objective,trained_on,"
+                    "training_seeds,held_out_seeds,search_space,tuning_metric,across_scenarios,training_value,"
+                    "evaluations,runs,failed";
     for (const char* m : kStatisticMetrics) h += std::string(",") + m + "_mean," + m + "_ci95";
     for (const char* m : kMeanOnlyMetrics) h += std::string(",") + m + "_mean";
     h += ",values,ns_per_sample_median,note";
@@ -46,8 +46,9 @@ std::string tuned_leaderboard_csv_text(const std::vector<TunedEntry>& board) {
         append_csv_text(out, e.protocol);
         out += ',';
         if (e.rank > 0) out += std::to_string(e.rank);
-        for (const std::string* text : {&e.estimator, &e.params, &e.objective, &e.trained_on, &e.training_seeds,
-                                        &e.held_out_seeds, &e.search_space, &e.tuning_metric}) {
+        for (const std::string* text : {&e.estimator, &e.params, &e.at_bound, &e.objective, &e.trained_on,
+                                        &e.training_seeds, &e.held_out_seeds, &e.search_space, &e.tuning_metric,
+                                        &e.across_scenarios}) {
             out += ',';
             append_csv_text(out, *text);
         }
@@ -79,7 +80,10 @@ void write_tuned_leaderboard_csv(const std::filesystem::path& file, const std::v
 }
 
 std::string robustness_csv_header() {
-    return "rate_hz,sensor,estimator,scenario,self_vel_rmse,loso_vel_rmse,all_vel_rmse,loso_loss,all_loss";
+    return "rate_hz,sensor,estimator,scenario,self_vel_rmse,loso_vel_rmse,all_vel_rmse,loso_loss,all_loss,"
+           "lo_sensor_sources,lo_sensor_worst_vel_rmse,lo_sensor_median_loss,lo_sensor_worst_loss,"
+           "lo_sensor_worst_source,lo_rate_sources,lo_rate_worst_vel_rmse,lo_rate_median_loss,lo_rate_worst_loss,"
+           "lo_rate_worst_source";
 }
 
 std::string robustness_csv_text(const std::vector<RobustnessRow>& rows) {
@@ -95,6 +99,15 @@ std::string robustness_csv_text(const std::vector<RobustnessRow>& rows) {
         for (double v : {r.self_vel_rmse, r.loso_vel_rmse, r.all_vel_rmse, r.loso_loss, r.all_loss}) {
             out += ',';
             append_csv_number(out, v);
+        }
+        for (const TransferLoss* t : {&r.lo_sensor, &r.lo_rate}) {
+            out += ',' + std::to_string(t->sources);
+            for (double v : {t->worst_vel_rmse, t->median_loss, t->worst_loss}) {
+                out += ',';
+                if (t->sources > 0) append_csv_number(out, v);
+            }
+            out += ',';
+            append_csv_text(out, t->worst_source);
         }
         out += '\n';
     }

@@ -4,6 +4,7 @@ find_package(NLopt CONFIG REQUIRED)
 add_library(estbench_tuning STATIC
   tuning_spec.cpp
   search_space.cpp
+  bound_widening.cpp
   declared_range.cpp
   optimizer.cpp
   estimator_setup.cpp

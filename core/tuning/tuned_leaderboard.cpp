@@ -24,13 +24,40 @@ std::size_t column_index(const char* name) {
     return 0;
 }
 
+// The held-out vel_rmse of every transfer row of `protocol` for `like`'s estimator and cell,
+// against the cell's own tuned_all value.
+TransferLoss transfer_loss(const std::vector<TunedEntry>& board, const TunedEntry& like, const char* protocol,
+                           double all_vel_rmse) {
+    TransferLoss loss;
+    std::vector<double> losses;
+    loss.worst_vel_rmse = loss.median_loss = loss.worst_loss = NAN;
+    for (const TunedEntry& e : board) {
+        if (e.protocol != protocol || e.scenario != like.scenario || e.rate_hz != like.rate_hz ||
+            e.sensor != like.sensor || e.estimator != like.estimator)
+            continue;
+        ++loss.sources;
+        const double v = e.metrics.empty() ? NAN : e.metrics[0].mean;
+        if (std::isfinite(v)) losses.push_back(v / all_vel_rmse - 1.0);
+        // A source without a score (its runs failed) is the worst.
+        const bool worse = loss.sources == 1 || std::isnan(v) ||
+                           (!std::isnan(loss.worst_vel_rmse) && v > loss.worst_vel_rmse);
+        if (worse) {
+            loss.worst_vel_rmse = v;
+            loss.worst_source = transfer_source(e.objective);
+        }
+    }
+    if (losses.empty()) return loss;
+    loss.median_loss = median_of(losses);
+    loss.worst_loss = loss.worst_vel_rmse / all_vel_rmse - 1.0;
+    return loss;
+}
+
 }  // namespace
 
 std::vector<TunedEntry> compute_tuned_leaderboard(
     const TuningContext& context, const std::vector<JobOutcome>& outcomes,
     const std::map<std::string, std::vector<RunRow>>& rows_by_run_id) {
     const Matrix& matrix = context.matrix;
-    const auto objectives = tuning_objectives(context.scenarios, context.spec.leave_one_scenario_out);
     const auto& columns = metric_columns();
     const std::size_t ns_column = column_index("ns_per_sample");
     std::vector<TunedEntry> entries;
@@ -39,7 +66,13 @@ std::vector<TunedEntry> compute_tuned_leaderboard(
         const auto& library = context.libraries[job.plugin];
         const std::vector<HeldOutRun> runs =
             library ? held_out_runs(context, job, outcome.chosen) : std::vector<HeldOutRun>{};
-        for (const TuningObjective& objective : objectives) {
+        for (const TuningObjective& objective : job_objectives(context.scenarios, context.spec, job)) {
+            const std::string source = transfer_source(objective.name);
+            std::string source_cell;  // a transfer's source: the other sensor, or the other rate
+            if (objective.protocol == kLeaveOneSensorOut)
+                source_cell = number_text(matrix.rates_hz[job.rate]) + " Hz " + source + ": ";
+            else if (objective.protocol == kLeaveOneRateOut)
+                source_cell = source + " Hz " + matrix.sensors[job.sensor].name + ": ";
             const auto chosen = std::find_if(outcome.chosen.begin(), outcome.chosen.end(),
                                              [&](const ChosenConfiguration& c) { return c.objective == objective.name; });
             for (std::size_t s : objective.scored_scenarios) {
@@ -53,14 +86,18 @@ std::vector<TunedEntry> compute_tuned_leaderboard(
                 e.objective = objective.name;
                 for (std::size_t t : objective.training_scenarios)
                     e.trained_on += (e.trained_on.empty() ? "" : "+") + context.scenarios[t].name;
+                e.trained_on = source_cell + e.trained_on;
                 e.training_seeds = seed_text(context.spec.training_seeds);
                 e.held_out_seeds = seed_text(context.spec.held_out_seeds);
                 e.search_space = library ? context.spaces[job.plugin].description() : "";
                 e.tuning_metric = std::string(tuning_metric_name(context.spec.metric));
+                e.across_scenarios = std::string(scenario_mean_name(context.spec.scenario_mean));
                 e.note = outcome.failure;
                 std::vector<std::vector<double>> values(columns.size());
                 if (chosen != outcome.chosen.end()) {
                     e.params = chosen->params;
+                    e.at_bound = chosen->at_bound;
+                    if (!chosen->search_space.empty()) e.search_space = chosen->search_space;
                     e.training_value = chosen->training_value;
                     e.evaluations = chosen->evaluations;
                     for (const HeldOutRun& r : runs) {
@@ -102,11 +139,20 @@ std::vector<TunedEntry> compute_tuned_leaderboard(
             if (matrix.sensors[s].name == name) return s;
         return matrix.sensors.size();
     };
-    const auto protocol_index = [](const std::string& p) { return p == "tuned_all" ? 0 : p == "tuned_self" ? 1 : 2; };
+    const auto protocol_index = [](const std::string& p) {
+        return p == "tuned_all" ? 0 : p == "tuned_self" ? 1 : p == "loso" ? 2 : p == kLeaveOneSensorOut ? 3 : 4;
+    };
+    // A transfer's rows are ranked among those from the same source cell.
+    const auto source_index = [&](const TunedEntry& e) {
+        const std::string source = transfer_source(e.objective);
+        if (e.protocol == kLeaveOneSensorOut) return sensor_index(source);
+        if (e.protocol == kLeaveOneRateOut) return rate_index(std::stod(source));
+        return std::size_t{0};
+    };
     const auto score = [](const TunedEntry& e) { return e.metrics.empty() ? NAN : e.metrics[0].mean; };
     const auto group = [&](const TunedEntry& e) {
         return std::make_tuple(scenario_index(e.scenario), rate_index(e.rate_hz), sensor_index(e.sensor),
-                               protocol_index(e.protocol), !e.causal);
+                               protocol_index(e.protocol), source_index(e), !e.causal);
     };
     std::stable_sort(entries.begin(), entries.end(), [&](const TunedEntry& a, const TunedEntry& b) {
         if (group(a) != group(b)) return group(a) < group(b);
@@ -149,6 +195,8 @@ std::vector<RobustnessRow> compute_robustness(const std::vector<TunedEntry>& boa
         r.all_vel_rmse = all ? all->metrics[0].mean : NAN;
         r.loso_loss = r.loso_vel_rmse / r.self_vel_rmse - 1.0;
         r.all_loss = r.all_vel_rmse / r.self_vel_rmse - 1.0;
+        r.lo_sensor = transfer_loss(board, *self, kLeaveOneSensorOut, r.all_vel_rmse);
+        r.lo_rate = transfer_loss(board, *self, kLeaveOneRateOut, r.all_vel_rmse);
         rows.push_back(r);
     }
     std::stable_sort(rows.begin(), rows.end(), [](const RobustnessRow& a, const RobustnessRow& b) {

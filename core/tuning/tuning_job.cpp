@@ -9,9 +9,11 @@
 #include "runner/matrix_plan.hpp"
 #include "runner/run_execution.hpp"
 #include "scoring/scoring_truth.hpp"
+#include "tuning/bound_widening.hpp"
 #include "tuning/optimizer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <set>
@@ -38,6 +40,28 @@ std::vector<TuningObjective> tuning_objectives(const std::vector<Scenario>& scen
     return objectives;
 }
 
+std::string transfer_protocol(const std::string& objective_name) {
+    const auto colon = objective_name.find(':');
+    const std::string head = objective_name.substr(0, colon);
+    return head == kLeaveOneSensorOut || head == kLeaveOneRateOut ? head : "";
+}
+
+std::string transfer_source(const std::string& objective_name) {
+    const auto colon = objective_name.find(':');
+    return colon == std::string::npos ? "" : objective_name.substr(colon + 1);
+}
+
+std::vector<TuningObjective> job_objectives(const std::vector<Scenario>& scenarios, const TuningSpec& spec,
+                                            const TuningJob& job) {
+    if (job.transferred.empty()) return tuning_objectives(scenarios, spec.leave_one_scenario_out);
+    std::vector<std::size_t> every(scenarios.size());
+    for (std::size_t s = 0; s < every.size(); ++s) every[s] = s;
+    std::vector<TuningObjective> objectives;
+    for (const ChosenConfiguration& c : job.transferred)
+        objectives.push_back({c.objective, transfer_protocol(c.objective), every, every});
+    return objectives;
+}
+
 std::vector<HeldOutRun> held_out_runs(const TuningContext& context, const TuningJob& job,
                                       const std::vector<ChosenConfiguration>& chosen) {
     const Matrix& matrix = context.matrix;
@@ -46,7 +70,7 @@ std::vector<HeldOutRun> held_out_runs(const TuningContext& context, const Tuning
     const SensorModel& sensor = matrix.sensors[job.sensor];
     const double rate = matrix.rates_hz[job.rate];
     const std::string sensor_text = sensor_identity_text(sensor);
-    const auto objectives = tuning_objectives(context.scenarios, context.spec.leave_one_scenario_out);
+    const auto objectives = job_objectives(context.scenarios, context.spec, job);
     std::vector<HeldOutRun> runs;
     std::map<std::string, std::size_t> by_id;
     for (const TuningObjective& objective : objectives) {
@@ -156,6 +180,19 @@ struct ObjectivePoint {
 
 }  // namespace
 
+double combine_scenarios(const std::vector<double>& values, bool any_failed, ScenarioMean mean) {
+    if (values.empty()) return kFailedObjective;
+    if (mean == ScenarioMean::arithmetic) {
+        double sum = 0.0;
+        for (double v : values) sum += v;
+        return sum / static_cast<double>(values.size());
+    }
+    if (any_failed) return kFailedObjective;
+    double log_sum = 0.0;
+    for (double v : values) log_sum += std::log(v);
+    return std::exp(log_sum / static_cast<double>(values.size()));
+}
+
 int run_tuning_job(const TuningContext& context, const TuningJob& job,
                    const std::vector<Measurement>& replay, int report_fd) {
     ReportPipe pipe(report_fd);
@@ -166,55 +203,84 @@ int run_tuning_job(const TuningContext& context, const TuningJob& job,
 
     const auto evaluate = [&](const std::vector<double>& values, const TuningObjective& objective) {
         ObjectivePoint point;
-        double sum = 0.0;
+        std::vector<double> per_scenario;
+        bool any_failed = false;
         for (std::size_t s : objective.training_scenarios) {
             const ObjectiveValue v = measurer.measure(values, s);
-            sum += v.value;
+            per_scenario.push_back(v.value);
+            any_failed = any_failed || !v.ok;
             point.per_scenario += (point.per_scenario.empty() ? "" : ";") + context.scenarios[s].name +
                                   "=" + number_text(v.value);
             if (!v.ok)
                 point.note += (point.note.empty() ? "" : "; ") + context.scenarios[s].name + ": " + v.note;
         }
-        point.value = sum / static_cast<double>(objective.training_scenarios.size());
+        point.value = combine_scenarios(per_scenario, any_failed, context.spec.scenario_mean);
         return point;
     };
 
+    std::vector<ChosenConfiguration> chosen = job.transferred;
+    for (const ChosenConfiguration& c : chosen) pipe.send(chosen_line(c));
     const std::vector<TuningObjective> objectives =
-        tuning_objectives(context.scenarios, context.spec.leave_one_scenario_out);
-    const TuningObjective& all = objectives.front();
+        job.transferred.empty() ? tuning_objectives(context.scenarios, context.spec.leave_one_scenario_out)
+                                : std::vector<TuningObjective>{};
 
     // The shared global phase, on the all-scenario objective. Without a tuned parameter the
     // one configuration (defaults and fixed values) is evaluated once.
     std::vector<UnitEvaluation> global;
-    if (space.size() > 0)
-        global = global_search(space.size(), budget.global_evaluations, [&](const std::vector<double>& u) {
-            return evaluate(space.values_at(u), all).value;
-        });
-    else
-        global.push_back({{}, evaluate(space.base_values, all).value});
+    if (!objectives.empty()) {
+        const TuningObjective& all = objectives.front();
+        if (space.size() > 0)
+            global = global_search(space.size(), budget.global_evaluations, [&](const std::vector<double>& u) {
+                return evaluate(space.values_at(u), all).value;
+            });
+        else
+            global.push_back({{}, evaluate(space.base_values, all).value});
+    }
 
-    std::vector<ChosenConfiguration> chosen;
     for (const TuningObjective& objective : objectives) {
-        std::vector<UnitEvaluation> history;
         std::size_t number = 0;
-        const auto record = [&](const std::vector<double>& u, const char* phase) {
-            const std::vector<double> values = space.values_at(u);
+        double best_value = 0.0;
+        std::vector<double> best_values;
+        const auto record = [&](const SearchSpace& in, const std::vector<double>& u, const std::string& phase) {
+            const std::vector<double> values = in.values_at(u);
             const ObjectivePoint p = evaluate(values, objective);
             pipe.send(history_line({objective.name, phase, ++number, format_parameters(info, values), p.value,
                                     p.per_scenario, p.note}));
+            if (number == 1 || p.value < best_value) {  // the first on ties
+                best_value = p.value;
+                best_values = values;
+            }
             return p.value;
         };
-        // The global points under this objective: every scenario was measured there already.
-        for (const UnitEvaluation& g : global) history.push_back({g.point, record(g.point, "global")});
-        if (space.size() > 0 && budget.local_evaluations > 0) {
+        // A local refinement from the best of `history`, in `in`.
+        const auto refine = [&](const SearchSpace& in, std::vector<UnitEvaluation> history, const std::string& phase) {
+            if (in.size() == 0 || budget.local_evaluations == 0 || history.empty()) return;
             const std::vector<double> start = history[best_index(history)].point;
-            for (UnitEvaluation& e : local_search(start, budget.local_evaluations,
-                                                  [&](const std::vector<double>& u) { return record(u, "local"); }))
-                history.push_back(std::move(e));
+            local_search(start, budget.local_evaluations,
+                         [&](const std::vector<double>& u) { return record(in, u, phase); });
+        };
+        // The global points under this objective: every scenario was measured there already.
+        std::vector<UnitEvaluation> history;
+        for (const UnitEvaluation& g : global) history.push_back({g.point, record(space, g.point, "global")});
+        refine(space, history, "local");
+
+        // A choice at an end of its range widens that end and searches this objective again
+        // (a global phase of its own, then a local one), up to spec.max_widenings times.
+        SearchSpace current = space;
+        std::size_t widenings = 0;
+        for (; widenings < context.spec.max_widenings; ++widenings) {
+            const auto wider = widened_space(current, pinned_bounds(current, best_values, info), info);
+            if (!wider) break;
+            current = *wider;
+            const std::string prefix = "widened" + std::to_string(widenings + 1) + "_";
+            std::vector<UnitEvaluation> again =
+                global_search(current.size(), budget.global_evaluations,
+                              [&](const std::vector<double>& u) { return record(current, u, prefix + "global"); });
+            refine(current, again, prefix + "local");
         }
-        const UnitEvaluation& best = history[best_index(history)];
-        const std::vector<double> values = space.values_at(best.point);
-        ChosenConfiguration c{objective.name, values, format_parameters(info, values), best.value, history.size()};
+        ChosenConfiguration c{objective.name, best_values, format_parameters(info, best_values), best_value, number,
+                              current.description(),
+                              at_bound_text(current, pinned_bounds(current, best_values, info), widenings)};
         pipe.send(chosen_line(c));
         chosen.push_back(std::move(c));
     }

@@ -25,11 +25,18 @@ namespace estbench {
 
 // What an objective trains on and what its choice is scored on.
 struct TuningObjective {
-    std::string name;      // "all", "self:<scenario>", "loso:<scenario>"
-    std::string protocol;  // "tuned_all", "tuned_self", "loso"
+    std::string name;      // "all", "self:<scenario>", "loso:<scenario>", "lo_sensor:<sensor>", "lo_rate:<rate>"
+    std::string protocol;  // "tuned_all", "tuned_self", "loso", "lo_sensor", "lo_rate"
     std::vector<std::size_t> training_scenarios;
     std::vector<std::size_t> scored_scenarios;
 };
+
+// The protocol of a transfer objective's name ("lo_sensor:x" -> "lo_sensor"), and its source
+// (the other sensor's name, or the other rate as number_text prints it).
+inline constexpr const char* kLeaveOneSensorOut = "lo_sensor";
+inline constexpr const char* kLeaveOneRateOut = "lo_rate";
+std::string transfer_protocol(const std::string& objective_name);
+std::string transfer_source(const std::string& objective_name);
 
 // "all" (every scenario; scored on each), then per scenario "self:<s>" (trained and scored on
 // s), then, with two or more scenarios and leave_one_scenario_out, per scenario "loso:<s>"
@@ -41,7 +48,17 @@ struct TuningJob {
     std::size_t rate = 0;    // index into matrix.rates_hz
     std::size_t sensor = 0;  // index into matrix.sensors
     std::size_t plugin = 0;  // index into spec.plugins
+    // A transfer job searches nothing: it scores the tuned_all choices of other cells (another
+    // sensor at this rate, a neighbouring rate with this sensor), named lo_sensor:<sensor> and
+    // lo_rate:<rate>, on this cell's held-out seeds of every scenario.
+    std::vector<ChosenConfiguration> transferred;
 };
+
+// The objectives a job's choices answer: tuning_objectives() for a search job, one per
+// transferred configuration (trained on every scenario of its source, scored on each) for a
+// transfer job.
+std::vector<TuningObjective> job_objectives(const std::vector<Scenario>& scenarios, const TuningSpec& spec,
+                                            const TuningJob& job);
 
 // Read-only inputs shared by every job (built once by the parent before it forks).
 struct TuningContext {
@@ -63,6 +80,10 @@ struct HeldOutRun {
 };
 std::vector<HeldOutRun> held_out_runs(const TuningContext& context, const TuningJob& job,
                                       const std::vector<ChosenConfiguration>& chosen);
+
+// An objective's value from its training scenarios' values: their geometric or arithmetic mean
+// (TuningSpec::scenario_mean); kFailedObjective for none, or (geometric) when one failed.
+double combine_scenarios(const std::vector<double>& values, bool any_failed, ScenarioMean mean);
 
 // The worker's body; returns its exit status (0 after the END line).
 int run_tuning_job(const TuningContext& context, const TuningJob& job,

@@ -81,7 +81,8 @@ std::string history_line(const HistoryRecord& r) {
 
 std::string chosen_line(const ChosenConfiguration& c) {
     return "C\t" + c.objective + "\t" + join_values(c.parameter_values) + "\t" + c.params + "\t" +
-           exact(c.training_value) + "\t" + std::to_string(c.evaluations) + "\n";
+           exact(c.training_value) + "\t" + std::to_string(c.evaluations) + "\t" + one_line(c.search_space) +
+           "\t" + one_line(c.at_bound) + "\n";
 }
 
 std::string begin_held_out_line(const std::string& run_id) { return "H\t" + run_id + "\n"; }
@@ -116,10 +117,12 @@ std::optional<ReportLine> parse_report_line(const std::string& line) {
         if (!to_size(f[3], r.evaluation) || !to_double(f[5], r.value)) return std::nullopt;
         return out;
     }
-    if (out.kind == "C" && f.size() == 6) {
+    if (out.kind == "C" && f.size() == 8) {
         ChosenConfiguration& c = out.chosen;
         c.objective = f[1];
         c.params = f[3];
+        c.search_space = f[6];
+        c.at_bound = f[7];
         if (!parse_values(f[2], c.parameter_values) || !to_double(f[4], c.training_value) ||
             !to_size(f[5], c.evaluations))
             return std::nullopt;

@@ -24,7 +24,8 @@ struct Measurement {
 // One optimizer evaluation of one objective (the search's history).
 struct HistoryRecord {
     std::string objective;     // "all", "self:<scenario>", "loso:<scenario>"
-    std::string phase;         // "global" (shared DIRECT phase) or "local" (BOBYQA)
+    std::string phase;         // "global" (shared DIRECT phase) or "local" (BOBYQA); after
+                               // the n-th widening of its range "widened<n>_global" / "_local"
     std::size_t evaluation = 0;  // 1-based within the objective
     std::string params;        // every parameter, canonical text
     double value = 0.0;        // the objective
@@ -39,6 +40,8 @@ struct ChosenConfiguration {
     std::string params;
     double training_value = 0.0;
     std::size_t evaluations = 0;
+    std::string search_space;  // the range it was chosen in (widened, if it was): "q=log[1e-06,1000]"
+    std::string at_bound;      // "" or which end it sits at and why (bound_widening.hpp)
 };
 
 std::string measurement_line(const Measurement& m);

@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <chrono>
 #include <list>
+#include <optional>
+#include <tuple>
 #include <thread>
 
 #include <poll.h>
@@ -191,7 +193,8 @@ private:
     std::string job_label(const JobState& state) const {
         const TuningJob& job = state.outcome.job;
         return context_.spec.plugins[job.plugin] + " at " + number_text(context_.matrix.rates_hz[job.rate]) +
-               " Hz, sensor " + context_.matrix.sensors[job.sensor].name;
+               " Hz, sensor " + context_.matrix.sensors[job.sensor].name +
+               (job.transferred.empty() ? "" : " (parameters from other cells)");
     }
 
     // A finished worker: done, or its in-progress step scored as failed and the job restarted.
@@ -239,6 +242,51 @@ private:
     std::list<Running> running_;
 };
 
+// The tuned_all choice of the search job for (rate, sensor, plugin), if it finished.
+const ChosenConfiguration* tuned_all_choice(const std::vector<JobState>& states, std::size_t rate,
+                                            std::size_t sensor, std::size_t plugin) {
+    for (const JobState& state : states) {
+        const TuningJob& job = state.outcome.job;
+        if (job.rate != rate || job.sensor != sensor || job.plugin != plugin || !state.outcome.finished) continue;
+        for (const ChosenConfiguration& c : state.outcome.chosen)
+            if (c.objective == "all") return &c;
+    }
+    return nullptr;
+}
+
+// The transfer job of a cell: every other sensor's tuned_all choice at the cell's rate
+// (lo_sensor), and the tuned_all choices at the next lower and next higher rate of the matrix
+// where the cell's sensor applies (lo_rate: the tables a user between two rates reads).
+TuningJob transfer_job(const TuningContext& context, const std::vector<JobState>& states, const TuningJob& cell) {
+    const Matrix& matrix = context.matrix;
+    TuningJob job{cell.rate, cell.sensor, cell.plugin, {}};
+    const auto add = [&](std::size_t rate, std::size_t sensor, const std::string& name) {
+        if (const ChosenConfiguration* c = tuned_all_choice(states, rate, sensor, cell.plugin)) {
+            ChosenConfiguration t = *c;
+            t.objective = name;
+            job.transferred.push_back(std::move(t));
+        }
+    };
+    if (context.spec.leave_one_sensor_out)
+        for (std::size_t s = 0; s < matrix.sensors.size(); ++s)
+            if (s != cell.sensor && matrix.sensors[s].applies_at(matrix.rates_hz[cell.rate]))
+                add(cell.rate, s, std::string(kLeaveOneSensorOut) + ":" + matrix.sensors[s].name);
+    if (context.spec.leave_one_rate_out) {
+        const SensorModel& sensor = matrix.sensors[cell.sensor];
+        const double rate = matrix.rates_hz[cell.rate];
+        std::optional<std::size_t> below, above;
+        for (std::size_t r = 0; r < matrix.rates_hz.size(); ++r) {
+            const double other = matrix.rates_hz[r];
+            if (r == cell.rate || other == rate || !sensor.applies_at(other)) continue;
+            if (other < rate && (!below || other > matrix.rates_hz[*below])) below = r;
+            if (other > rate && (!above || other < matrix.rates_hz[*above])) above = r;
+        }
+        for (const auto& r : {below, above})
+            if (r) add(*r, cell.sensor, std::string(kLeaveOneRateOut) + ":" + number_text(matrix.rates_hz[*r]));
+    }
+    return job;
+}
+
 }  // namespace
 
 TuneSummary run_tuning(const TuneOptions& options) {
@@ -284,7 +332,7 @@ TuneSummary run_tuning(const TuneOptions& options) {
             for (std::size_t p = 0; p < spec.plugins.size(); ++p) {
                 if (!matrix.sensors[s].applies_at(matrix.rates_hz[r])) continue;  // the sensor declares other rates
                 JobState state;
-                state.outcome.job = {r, s, p};
+                state.outcome.job = {r, s, p, {}};
                 if (!libraries[p]) {
                     state.outcome.failure = plan.configurations.empty() ? "plugin not found"
                                                                         : "no plugin with id '" + spec.plugins[p] +
@@ -301,15 +349,35 @@ TuneSummary run_tuning(const TuneOptions& options) {
                  spec.budget.global_evaluations, spec.budget.local_evaluations, jobs, jobs == 1 ? "" : "es");
     JobScheduler(context, states, jobs, {lock.fd()}).run();
 
-    for (JobState& state : states) {
-        summary.measurements += state.measurements_made;
-        for (const Measurement& m : state.measurements) summary.failed_measurements += m.value.ok ? 0 : 1;
-        summary.restarts += state.outcome.restarts;
-        outcomes.push_back(std::move(state.outcome));
+    // Then the transfer jobs: each cell's held-out seeds scored with the tuned_all choices of
+    // the other sensors at its rate and of its neighbouring rates (docs/tuning.md).
+    std::vector<JobState> transfers;
+    for (const JobState& state : states)
+        if (state.outcome.finished) {
+            TuningJob job = transfer_job(context, states, state.outcome.job);
+            if (job.transferred.empty()) continue;
+            JobState transfer;
+            transfer.outcome.job = std::move(job);
+            transfers.push_back(std::move(transfer));
+        }
+    if (!transfers.empty()) {
+        spdlog::info("scoring {} cells x estimators with parameters tuned on other sensors and rates",
+                     transfers.size());
+        JobScheduler(context, transfers, jobs, {lock.fd()}).run();
     }
-    // Job order: matrix order of rate, sensor, plugin (not the order they ran in).
+
+    for (std::vector<JobState>* group : {&states, &transfers})
+        for (JobState& state : *group) {
+            summary.measurements += state.measurements_made;
+            for (const Measurement& m : state.measurements) summary.failed_measurements += m.value.ok ? 0 : 1;
+            summary.restarts += state.outcome.restarts;
+            outcomes.push_back(std::move(state.outcome));
+        }
+    // Job order: matrix order of rate, sensor, plugin (not the order they ran in), searches
+    // before transfers.
     std::stable_sort(outcomes.begin(), outcomes.end(), [](const JobOutcome& a, const JobOutcome& b) {
-        return std::tie(a.job.rate, a.job.sensor, a.job.plugin) < std::tie(b.job.rate, b.job.sensor, b.job.plugin);
+        return std::make_tuple(a.job.rate, a.job.sensor, a.job.plugin, !a.job.transferred.empty()) <
+               std::make_tuple(b.job.rate, b.job.sensor, b.job.plugin, !b.job.transferred.empty());
     });
 
     std::map<std::string, std::vector<RunRow>> rows_by_run_id;
@@ -326,6 +394,8 @@ TuneSummary run_tuning(const TuneOptions& options) {
             rows_by_run_id[h.run.run_id] = read_run_rows(file);
             summary.held_out_runs += 1;
         }
+        if (outcome.job.transferred.empty())
+            for (const ChosenConfiguration& c : outcome.chosen) summary.choices_at_bound += c.at_bound.empty() ? 0 : 1;
         for (const HistoryRecord& r : outcome.history)
             history.push_back({matrix.rates_hz[outcome.job.rate], matrix.sensors[outcome.job.sensor].name,
                                spec.plugins[outcome.job.plugin], r.objective, r.phase, r.evaluation, r.params,

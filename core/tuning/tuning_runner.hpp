@@ -31,6 +31,7 @@ struct TuneSummary {
     std::size_t failed_measurements = 0;
     std::size_t held_out_runs = 0;
     std::size_t restarts = 0;         // workers that died and were restarted
+    std::size_t choices_at_bound = 0; // searched choices at an end of their range (at_bound column)
     double truth_wall_time_s = 0.0;
     double wall_time_s = 0.0;
 };

@@ -30,6 +30,10 @@ std::string_view tuning_metric_name(TuningMetric metric) {
     return "vel_rmse";
 }
 
+std::string_view scenario_mean_name(ScenarioMean mean) {
+    return mean == ScenarioMean::geometric ? "geometric" : "arithmetic";
+}
+
 const TuningOverride* TuningSpec::override_for(const std::string& plugin_id) const {
     for (const TuningOverride& o : overrides)
         if (o.plugin_id == plugin_id) return &o;
@@ -100,6 +104,13 @@ TuningMetric read_metric(const YamlPlace& place) {
     place.fail("expected one of: vel_rmse, vel_nrmse, acc_rmse, acc_nrmse; got '" + text + "'");
 }
 
+void read_flag(const YamlPlace& place, bool& flag) {
+    if (!place.present()) return;
+    const std::string text = place.as_string();
+    if (text != "true" && text != "false") place.fail("expected true or false");
+    flag = text == "true";
+}
+
 }  // namespace
 
 TuningSpec load_tuning_spec(const Matrix& matrix) {
@@ -119,8 +130,9 @@ TuningSpec load_tuning_spec(const Matrix& matrix) {
     const YamlPlace place = top.child("tuning");
     spec.present = place.present();
     if (spec.present) {
-        place.require_mapping({"training_seeds", "held_out_seeds", "objective", "budget",
-                               "leave_one_scenario_out", "estimators"});
+        place.require_mapping({"training_seeds", "held_out_seeds", "objective", "across_scenarios", "budget",
+                               "widen_bounds", "leave_one_scenario_out", "leave_one_sensor_out",
+                               "leave_one_rate_out", "estimators"});
         if (auto p = place.child("training_seeds"); p.present()) spec.training_seeds = read_seed_list(p);
         if (auto p = place.child("held_out_seeds"); p.present()) spec.held_out_seeds = read_seed_list(p);
         if (auto p = place.child("objective"); p.present()) spec.metric = read_metric(p);
@@ -136,11 +148,19 @@ TuningSpec load_tuning_spec(const Matrix& matrix) {
                 if (spec.budget.local_evaluations > 100000) l.fail("expected at most 100000 evaluations");
             }
         }
-        if (auto p = place.child("leave_one_scenario_out"); p.present()) {
+        if (auto p = place.child("across_scenarios"); p.present()) {
             const std::string text = p.as_string();
-            if (text != "true" && text != "false") p.fail("expected true or false");
-            spec.leave_one_scenario_out = text == "true";
+            if (text != "geometric" && text != "arithmetic")
+                p.fail("expected geometric or arithmetic; got '" + text + "'");
+            spec.scenario_mean = text == "geometric" ? ScenarioMean::geometric : ScenarioMean::arithmetic;
         }
+        if (auto p = place.child("widen_bounds"); p.present()) {
+            spec.max_widenings = p.as_unsigned();
+            if (spec.max_widenings > 10) p.fail("expected 0 to 10 widenings");
+        }
+        read_flag(place.child("leave_one_scenario_out"), spec.leave_one_scenario_out);
+        read_flag(place.child("leave_one_sensor_out"), spec.leave_one_sensor_out);
+        read_flag(place.child("leave_one_rate_out"), spec.leave_one_rate_out);
         if (auto p = place.child("estimators"); p.present()) {
             if (!p.node().IsMap()) p.fail("expected a mapping of plugin ids to {search, fixed}");
             for (const auto& entry : p.node()) {

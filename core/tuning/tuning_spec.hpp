@@ -43,11 +43,19 @@ struct TuningOverride {
     std::string where;
 };
 
-// What is minimized: the mean, over the training scenarios, of the mean over training seeds x
-// joints of one per-joint metric of the run (as runs.csv defines it).
+// What is minimized: a mean, over the training scenarios, of each scenario's mean over
+// training seeds x joints of one per-joint metric of the run (as runs.csv defines it).
 enum class TuningMetric { vel_rmse, vel_nrmse, acc_rmse, acc_nrmse };
 
 std::string_view tuning_metric_name(TuningMetric metric);
+
+// How the training scenarios' values are combined. geometric: exp(mean(log v_s)), scale-free
+// (scaling one scenario's errors by c scales the objective by c^(1/S) and moves no optimum),
+// so a fast motion with ten times the errors does not decide the parameters of the others;
+// arithmetic: mean(v_s), in the metric's unit (the protocol before issue 25).
+enum class ScenarioMean { geometric, arithmetic };
+
+std::string_view scenario_mean_name(ScenarioMean mean);
 
 struct TuningBudget {
     // Evaluations of the shared global phase (NLopt GN_DIRECT_L on the all-scenario objective).
@@ -61,8 +69,16 @@ struct TuningSpec {
     std::vector<std::uint64_t> training_seeds;
     std::vector<std::uint64_t> held_out_seeds;  // disjoint from training_seeds
     TuningMetric metric = TuningMetric::vel_rmse;
+    ScenarioMean scenario_mean = ScenarioMean::geometric;
     TuningBudget budget;
+    // A choice within a margin of its range's end widens that end (up to the parameter's
+    // declared limit) and the objective is searched again, at most this many times.
+    std::size_t max_widenings = 2;
     bool leave_one_scenario_out = true;
+    // Transfer protocols (docs/tuning.md): the tuned_all choice of each other sensor at the
+    // same rate, and of each neighbouring rate with the same sensor, scored on this cell.
+    bool leave_one_sensor_out = true;
+    bool leave_one_rate_out = true;
     // Plugins to tune, in order: every plugin named in `estimators:` (first appearance), then
     // those only named under tuning.estimators.
     std::vector<std::string> plugins;

@@ -5,7 +5,7 @@ under their own name, among the columns behind "every column"."""
 # Shown by default, in this order; every other column comes after them, hidden until the
 # reader ticks "every column".
 PRIMARY = (
-    "protocol", "rank", "configuration", "objective", "tuning_metric", "training_value",
+    "protocol", "rank", "configuration", "at_bound", "objective", "tuning_metric", "training_value",
     "vel_rmse_mean", "vel_rmse_ci95", "acc_rmse_mean", "acc_rmse_ci95",
     "vel_delay_s_mean", "acc_delay_s_mean", "vel_within_3sigma_mean", "ns_per_sample_median",
     "runs", "failed",
@@ -22,6 +22,8 @@ KNOWN = {
                       "estimator and the parameters that differ among its configurations; "
                       "hover or expand for every parameter"),
     "runs": ("runs", "runs of this configuration in the cell (seeds)"),
+    "at_bound": ("at bound", "the end of its search range a tuned value sits at, and why "
+                             "(docs/tuning.md: a pinned end widens up to the declared limit)"),
     "failed": ("failed", "runs that did not succeed (their status is in runs.csv)"),
     "samples": ("samples", "seed x joint values behind each mean"),
     "ns_per_sample_median": ("ns / sample", "median CPU time per joint-sample (ns), host dependent"),

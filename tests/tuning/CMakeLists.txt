@@ -5,6 +5,8 @@ estbench_add_test(tuning_tests
   SOURCES
     test_optimizer.cpp
     test_search_space.cpp
+    test_bound_widening.cpp
+    test_tuning_job.cpp
     test_tuning_spec.cpp
     test_training_evaluation.cpp
     test_tuning_records.cpp

@@ -1,8 +1,9 @@
 // `estbench tune` end to end on the small fixture matrices (tests/fixtures/tuning/): the
-// tables exist with a tuned-on-all, tuned-on-self and leave-one-scenario-out row for every
-// estimator and cell; training and held-out seeds never meet; a second tuning gives the same
-// bytes (timing columns aside); a crashing plugin costs its own evaluations, not the tuning;
-// a planted optimum declared by a plugin alone is found.
+// tables exist with a tuned-on-all, tuned-on-self, leave-one-scenario-out, other-sensor and
+// neighbouring-rate row for every estimator and cell; training and held-out seeds never meet;
+// a second tuning gives the same bytes (timing columns aside); a crashing plugin costs its own
+// evaluations, not the tuning; a planted optimum declared by a plugin alone is found, and one
+// outside a matrix's range is reached by widening the range (or named in at_bound without).
 #include "runner/cli_run.hpp"
 
 #include <gtest/gtest.h>
@@ -63,7 +64,7 @@ TEST_F(TuneFixture, WritesTheTables) {
         EXPECT_TRUE(fs::exists(dir_->path() / "a" / f)) << f;
 }
 
-TEST_F(TuneFixture, EveryEstimatorAndCellHasAllThreeProtocols) {
+TEST_F(TuneFixture, EveryEstimatorAndCellHasEveryProtocol) {
     ASSERT_EQ(first_.exit_status, 0) << first_.output;
     const auto rows = rows_without_timing(dir_->path() / "a" / "tuned_leaderboard.csv");
     std::map<std::string, std::set<std::string>> protocols;
@@ -71,7 +72,9 @@ TEST_F(TuneFixture, EveryEstimatorAndCellHasAllThreeProtocols) {
                       sensor = column(rows, "sensor"), estimator = column(rows, "estimator"),
                       protocol = column(rows, "protocol"), runs = column(rows, "runs"),
                       failed = column(rows, "failed"), vel = column(rows, "vel_rmse_mean"),
-                      ci = column(rows, "vel_rmse_ci95"), params = column(rows, "params");
+                      ci = column(rows, "vel_rmse_ci95"), params = column(rows, "params"),
+                      trained = column(rows, "trained_on"), objective = column(rows, "objective");
+    std::map<std::string, std::string> all_params;  // "rate sensor estimator" -> tuned_all params
     for (std::size_t r = 1; r < rows.size(); ++r) {
         const auto& row = rows[r];
         protocols[row[scenario] + " " + row[rate] + " " + row[sensor] + " " + row[estimator]].insert(row[protocol]);
@@ -79,11 +82,47 @@ TEST_F(TuneFixture, EveryEstimatorAndCellHasAllThreeProtocols) {
         EXPECT_EQ(row[failed], "0");
         EXPECT_FALSE(row[vel].empty());
         EXPECT_FALSE(row[ci].empty());
-        if (row[estimator] == "kalman") EXPECT_NE(row[params].find("q="), std::string::npos);
+        if (row[estimator] == "kalman") {
+            EXPECT_NE(row[params].find("q="), std::string::npos);
+        }
+        if (row[protocol] == "tuned_all") all_params[row[rate] + " " + row[sensor] + " " + row[estimator]] = row[params];
     }
     EXPECT_EQ(protocols.size(), 2u * 2u * 2u * 3u);  // scenarios x rates x sensors x estimators
     for (const auto& [key, set] : protocols)
-        EXPECT_EQ(set, (std::set<std::string>{"tuned_all", "tuned_self", "loso"})) << key;
+        EXPECT_EQ(set, (std::set<std::string>{"tuned_all", "tuned_self", "loso", "lo_sensor", "lo_rate"})) << key;
+    // A transfer row carries its source cell's tuned_all parameters and names that cell.
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const auto& row = rows[r];
+        if (row[protocol] == "lo_sensor") {
+            const std::string other = row[sensor] == "uniform" ? "encoder" : "uniform";
+            EXPECT_EQ(row[objective], "lo_sensor:" + other);
+            EXPECT_EQ(row[params], all_params[row[rate] + " " + other + " " + row[estimator]]);
+            EXPECT_EQ(row[trained].rfind(row[rate] + " Hz " + other + ": ", 0), 0u) << row[trained];
+        } else if (row[protocol] == "lo_rate") {
+            const std::string other = row[rate] == "50" ? "250" : "50";
+            EXPECT_EQ(row[objective], "lo_rate:" + other);
+            EXPECT_EQ(row[params], all_params[other + " " + row[sensor] + " " + row[estimator]]);
+        }
+    }
+}
+
+TEST_F(TuneFixture, RobustnessComparesTransfersWithTheCellsOwnTuning) {
+    ASSERT_EQ(first_.exit_status, 0) << first_.output;
+    const auto rows = rows_without_timing(dir_->path() / "a" / "robustness.csv");
+    ASSERT_EQ(rows.size(), 1u + 2u * 2u * 2u * 3u);
+    const std::size_t sources = column(rows, "lo_sensor_sources"), rate_sources = column(rows, "lo_rate_sources"),
+                      all = column(rows, "all_vel_rmse"), worst = column(rows, "lo_sensor_worst_vel_rmse"),
+                      loss = column(rows, "lo_sensor_worst_loss"), estimator = column(rows, "estimator");
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        EXPECT_EQ(rows[r][sources], "1");
+        EXPECT_EQ(rows[r][rate_sources], "1");
+        const double expected = std::stod(rows[r][worst]) / std::stod(rows[r][all]) - 1.0;
+        EXPECT_NEAR(std::stod(rows[r][loss]), expected, 1e-9 * (1.0 + std::abs(expected)));
+        // Nothing to tune: the other cells' parameters are this cell's, the loss is zero.
+        if (rows[r][estimator] == "finite_difference") {
+            EXPECT_EQ(std::stod(rows[r][loss]), 0.0);
+        }
+    }
 }
 
 TEST_F(TuneFixture, TrainingAndHeldOutSeedsNeverMeet) {
@@ -122,16 +161,25 @@ TEST_F(TuneFixture, ASecondTuningGivesTheSameResults) {
 TEST_F(TuneFixture, TheHistoryHoldsEveryEvaluationWithinTheBudget) {
     ASSERT_EQ(first_.exit_status, 0) << first_.output;
     const auto rows = rows_without_timing(dir_->path() / "a" / "tuning" / "history.csv");
+    // Per objective and search (the first, then each widening): at most the budget.
     std::map<std::string, std::size_t> evaluations;
+    std::set<std::string> objectives;
     const std::size_t rate = column(rows, "rate_hz"), sensor = column(rows, "sensor"),
-                      estimator = column(rows, "estimator"), objective = column(rows, "objective");
-    for (std::size_t r = 1; r < rows.size(); ++r)
-        ++evaluations[rows[r][rate] + rows[r][sensor] + rows[r][estimator] + " " + rows[r][objective]];
+                      estimator = column(rows, "estimator"), objective = column(rows, "objective"),
+                      phase = column(rows, "phase");
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const std::string key = rows[r][rate] + rows[r][sensor] + rows[r][estimator] + " " + rows[r][objective];
+        const std::string& p = rows[r][phase];
+        const std::string search = p.rfind("widened", 0) == 0 ? p.substr(0, p.find('_')) : "first";
+        EXPECT_TRUE(search == "first" || search == "widened1" || search == "widened2") << p;
+        ++evaluations[key + " " + search];
+        objectives.insert(key);
+    }
     for (const auto& [key, n] : evaluations) {
         if (key.find("finite_difference") != std::string::npos) EXPECT_EQ(n, 1u) << key;  // nothing to tune
         else EXPECT_LE(n, 8u + 4u) << key;  // budget: 8 global + 4 local
     }
-    EXPECT_EQ(evaluations.size(), 2u * 2u * 3u * (1u + 2u + 2u));  // cells x estimators x objectives
+    EXPECT_EQ(objectives.size(), 2u * 2u * 3u * (1u + 2u + 2u));  // cells x estimators x objectives
 }
 
 TEST(TuneCommand, ACrashingPluginCostsItsEvaluationsNotTheTuning) {
@@ -172,6 +220,54 @@ TEST(TuneCommand, FindsAPlantedOptimumDeclaredByThePlugin) {
         ASSERT_EQ(rows[r][params].rfind("gain=", 0), 0u);
         const double gain = std::stod(rows[r][params].substr(5));
         EXPECT_NEAR(gain, 1.0, 0.05) << rows[r][params];
+    }
+}
+
+// The planted matrix with gain searched on [0.1, 0.5] only (the optimum, about 1, outside).
+fs::path narrow_planted_matrix(const ScratchDir& dir, const std::string& widen_bounds) {
+    std::string text = read_all(kTuningFixtures / "planted_matrix.yaml");
+    for (const char* scenario : {"../matrix/short_toy.yaml", "short_fast.yaml"}) {
+        const auto at = text.find(scenario);
+        text.replace(at, std::string(scenario).size(), (kTuningFixtures / scenario).lexically_normal().string());
+    }
+    text += "  widen_bounds: " + widen_bounds + "\n"
+            "  estimators:\n"
+            "    scaled_difference:\n"
+            "      search: {gain: {low: 0.1, high: 0.5, scale: linear}}\n";
+    return dir.write("narrow_" + widen_bounds + ".yaml", text);
+}
+
+TEST(TuneCommand, AChoiceAtAnEndOfItsRangeWidensItUntilTheOptimumIsInside) {
+    ScratchDir dir;
+    const auto result = run_cli("tune " + shell_quoted(narrow_planted_matrix(dir, "2")) + " -o " +
+                                shell_quoted(dir.path() / "out") + " --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR));
+    ASSERT_EQ(result.exit_status, 0) << result.output;
+    const auto rows = rows_without_timing(dir.path() / "out" / "tuned_leaderboard.csv");
+    const std::size_t params = column(rows, "params"), space = column(rows, "search_space"),
+                      at_bound = column(rows, "at_bound"), protocol = column(rows, "protocol");
+    ASSERT_GT(rows.size(), 1u);
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        if (rows[r][protocol] != "tuned_all") continue;
+        // [0.1, 0.5] -> [0.1, 0.9] -> [0.1, 1.3]: the optimum is inside after two widenings.
+        EXPECT_EQ(rows[r][space], "gain=linear[0.1,1.3]");
+        EXPECT_EQ(rows[r][at_bound], "");
+        EXPECT_NEAR(std::stod(rows[r][params].substr(5)), 1.0, 0.05) << rows[r][params];
+    }
+    const std::string history = read_all(dir.path() / "out" / "tuning" / "history.csv");
+    EXPECT_NE(history.find("widened2_global"), std::string::npos);
+}
+
+TEST(TuneCommand, WithoutWideningAPinnedChoiceIsNamedInAtBound) {
+    ScratchDir dir;
+    const auto result = run_cli("tune " + shell_quoted(narrow_planted_matrix(dir, "0")) + " -o " +
+                                shell_quoted(dir.path() / "out") + " --plugin-dir " + shell_quoted(ESTBENCH_TEST_PLUGIN_DIR));
+    ASSERT_EQ(result.exit_status, 0) << result.output;
+    EXPECT_NE(result.output.find("at an end of their search range"), std::string::npos) << result.output;
+    const auto rows = rows_without_timing(dir.path() / "out" / "tuned_leaderboard.csv");
+    const std::size_t params = column(rows, "params"), at_bound = column(rows, "at_bound");
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        EXPECT_EQ(rows[r][at_bound], "gain=high (not widened: widen_bounds is 0)");
+        EXPECT_NEAR(std::stod(rows[r][params].substr(5)), 0.5, 0.005) << rows[r][params];
     }
 }
 

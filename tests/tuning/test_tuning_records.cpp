@@ -34,12 +34,15 @@ TEST(TuningRecords, HistoryAndChosenRoundTrip) {
     EXPECT_EQ(h->history.params, r.params);
     EXPECT_EQ(h->history.value, r.value);
     EXPECT_EQ(h->history.per_scenario, r.per_scenario);
-    const ChosenConfiguration c{"all", {0.0123456789012345, 16, 1e-300}, "q=0.0123456789012345", 2.5, 36};
+    const ChosenConfiguration c{"all", {0.0123456789012345, 16, 1e-300}, "q=0.0123456789012345", 2.5, 36,
+                                "q=log[1e-08,1e+08]", "q=high (the declared limit)"};
     const auto p = parse_report_line(without_newline(chosen_line(c)));
     ASSERT_TRUE(p);
     EXPECT_EQ(p->chosen.parameter_values, c.parameter_values);
     EXPECT_EQ(p->chosen.evaluations, 36u);
     EXPECT_EQ(p->chosen.training_value, 2.5);
+    EXPECT_EQ(p->chosen.search_space, c.search_space);
+    EXPECT_EQ(p->chosen.at_bound, c.at_bound);
 }
 
 TEST(TuningRecords, OtherTextIsNotALine) {
