@@ -9,9 +9,10 @@
 # encoder quantization, to a chirp, a wiping circle and a hand-over, and across tuning: a Kalman q sweep for
 # the delay/overshoot trade-off, FOAW window caps and both best-fit band tests.
 #
-# 5 scenarios x 5 rates x 2 sensors x 10 seeds = 500 cells; 36 estimator configurations of
-# 13 plugins: 18,000 runs, every one of them at every rate with every seed. Then the tuning
-# section below tunes every plugin per rate and sensor on seeds the leaderboard never trains on.
+# 5 scenarios x (5 rates x 2 sensors + 6 rate-sensor pairs of the four further sensors, each
+# at the rates where it is real) x 10 seeds = 800 cells; 36 estimator configurations of 13
+# plugins: 28,800 runs. Then the tuning section below tunes every plugin per rate and sensor on
+# seeds the leaderboard never trains on.
 name: default                   # the run folder: results/default
 
 scenarios:                      # files, relative to this file's folder
@@ -131,16 +132,25 @@ keep:
 
 # `estbench tune` (docs/tuning.md): every estimator above tuned per rate and sensor on training
 # seeds 101-102 (never scored), with the same budget of evaluations for each (16 of the shared
-# global DIRECT phase + 8 of each objective's local BOBYQA refinement); the choices scored on
-# the 10 seeds of the leaderboard, tuned on all scenarios, on the scored one itself, and on the
-# other two (leave-one-scenario-out). Plugins that declare ABI 1.1 tuning ranges are searched
-# over those; the ranges below are for the plugins that declare none.
+# global DIRECT phase + 8 of each objective's local BOBYQA refinement; a choice at an end of its
+# range widens that end and searches again, at most twice), minimizing the geometric mean over
+# the training scenarios of each one's velocity RMSE (scale-free: the fast motions do not decide
+# for the slow ones). The choices are scored on the 10 seeds of the leaderboard, tuned on all
+# scenarios, on the scored one itself, and on the other four (leave-one-scenario-out); each
+# cell is also scored with the tuned_all parameters of every other sensor at its rate and of
+# its neighbouring rates (leave-one-sensor-out, leave-one-rate-out). Plugins that declare ABI
+# 1.1 tuning ranges are searched over those; the ranges below are for the plugins that declare
+# none.
 tuning:
   training_seeds: [101, 102]
   held_out_seeds: {count: 10, first: 1}
-  objective: vel_rmse           # mean over training scenarios x seeds x joints
+  objective: vel_rmse           # per scenario: mean over training seeds x joints
+  across_scenarios: geometric   # then the geometric mean over the training scenarios
   budget: {global_evaluations: 16, local_evaluations: 8}
+  widen_bounds: 2
   leave_one_scenario_out: true
+  leave_one_sensor_out: true
+  leave_one_rate_out: true
   estimators:
     # The centred smoother costs O(window) per sample (about 1 us per joint-sample for 0.1 s
     # at 10 kHz): its window is held at 0.1 s, order 2, and it is scored, not searched.

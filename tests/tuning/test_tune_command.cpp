@@ -248,8 +248,9 @@ TEST(TuneCommand, AChoiceAtAnEndOfItsRangeWidensItUntilTheOptimumIsInside) {
     ASSERT_GT(rows.size(), 1u);
     for (std::size_t r = 1; r < rows.size(); ++r) {
         if (rows[r][protocol] != "tuned_all") continue;
-        // [0.1, 0.5] -> [0.1, 0.9] -> [0.1, 1.3]: the optimum is inside after two widenings.
-        EXPECT_EQ(rows[r][space], "gain=linear[0.1,1.3]");
+        // [0.1, 0.5] -> [0.1, 0.9] -> [0.1, 1.7] (each widening adds the range's span): the
+        // optimum is inside after two.
+        EXPECT_EQ(rows[r][space].rfind("gain=linear[0.1,1.7", 0), 0u) << rows[r][space];
         EXPECT_EQ(rows[r][at_bound], "");
         EXPECT_NEAR(std::stod(rows[r][params].substr(5)), 1.0, 0.05) << rows[r][params];
     }

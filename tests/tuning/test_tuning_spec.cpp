@@ -44,8 +44,12 @@ TEST(TuningSpec, ReadsEveryKey) {
   training_seeds: [101, 102]
   held_out_seeds: {count: 3, first: 4}
   objective: acc_nrmse
+  across_scenarios: arithmetic
   budget: {global_evaluations: 7, local_evaluations: 5}
+  widen_bounds: 0
   leave_one_scenario_out: false
+  leave_one_sensor_out: false
+  leave_one_rate_out: false
   estimators:
     kalman:
       search: {q: {low: 1.0e-6, high: 1.0e3, scale: log}}
@@ -61,6 +65,10 @@ TEST(TuningSpec, ReadsEveryKey) {
     EXPECT_EQ(spec.budget.global_evaluations, 7u);
     EXPECT_EQ(spec.budget.local_evaluations, 5u);
     EXPECT_FALSE(spec.leave_one_scenario_out);
+    EXPECT_EQ(spec.scenario_mean, ScenarioMean::arithmetic);
+    EXPECT_EQ(spec.max_widenings, 0u);
+    EXPECT_FALSE(spec.leave_one_sensor_out);
+    EXPECT_FALSE(spec.leave_one_rate_out);
     EXPECT_EQ(spec.plugins, (std::vector<std::string>{"finite_difference", "kalman", "foaw_endfit"}));
     const TuningOverride* kalman = spec.override_for("kalman");
     ASSERT_NE(kalman, nullptr);
@@ -78,6 +86,11 @@ TEST(TuningSpec, WithoutTheSectionTheFirstThirdOfTheSeedsTrains) {
     EXPECT_EQ(spec.training_seeds, (std::vector<std::uint64_t>{1, 2}));
     EXPECT_EQ(spec.held_out_seeds, (std::vector<std::uint64_t>{3, 4, 5, 6}));
     EXPECT_EQ(spec.metric, TuningMetric::vel_rmse);
+    // The protocol of issue 25: scale-free, ranges that widen, every transfer scored.
+    EXPECT_EQ(spec.scenario_mean, ScenarioMean::geometric);
+    EXPECT_EQ(spec.max_widenings, 2u);
+    EXPECT_TRUE(spec.leave_one_sensor_out);
+    EXPECT_TRUE(spec.leave_one_rate_out);
 }
 
 TEST(TuningSpec, OverlappingSeedsAreRefused) {
@@ -106,6 +119,13 @@ TEST(TuningSpec, BadValuesNameTheirKey) {
                   .find("expected low < high"),
               std::string::npos);
     EXPECT_NE(error_of(dir, "tuning:\n  colour: red\n").find("unknown key"), std::string::npos);
+    EXPECT_NE(error_of(dir, "tuning:\n  across_scenarios: median\n")
+                  .find("tuning.across_scenarios: expected geometric or arithmetic; got 'median'"),
+              std::string::npos);
+    EXPECT_NE(error_of(dir, "tuning:\n  widen_bounds: 11\n").find("tuning.widen_bounds: expected 0 to 10"),
+              std::string::npos);
+    EXPECT_NE(error_of(dir, "tuning:\n  leave_one_rate_out: maybe\n").find("tuning.leave_one_rate_out: expected true or false"),
+              std::string::npos);
     EXPECT_NE(error_of(dir, "tuning:\n  estimators:\n    kalman:\n      search: {q: {low: 1, high: 2}}\n      fixed: {q: 1}\n")
                   .find("both searched and fixed"),
               std::string::npos);
