@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace estbench {
 namespace {
@@ -87,6 +90,43 @@ TEST(RunIdentity, SensorTextHoldsEveryField) {
               "name=enc;noise=gaussian;noise_bound_rad=0;noise_sigma_rad=0.001;"
               "quantization_step_rad=1e-06,2e-06;drop_probability=0.01;drop_burst_mean_samples=2;"
               "timestamp_jitter_s=1e-04;interpolate_truth=true");
+}
+
+// The committed matrices' sensors (none has `repeats`) keep the identity texts they had at
+// commit f972cb2, before the key existed (recorded there by this loop), so their runs keep
+// their ids and the published results stay theirs.
+TEST(RunIdentity, CommittedSensorsKeepTheirTexts) {
+    const std::string steps =
+        "quantization_step_rad=1.7044230976507125e-06,1.7044230976507125e-06,1.7044230976507125e-06,"
+        "2.4791608693101273e-06,2.4791608693101273e-06,2.4791608693101273e-06;";
+    const std::string defaults = "drop_probability=0;drop_burst_mean_samples=1;timestamp_jitter_s=0;"
+                                 "interpolate_truth=false";
+    const std::string paper_uniform =
+        "name=paper_uniform;noise=uniform;noise_bound_rad=0.026;noise_sigma_rad=0;quantization_step_rad=;" +
+        defaults;
+    const std::string jaco2_encoder = "name=jaco2_encoder;noise=none;noise_bound_rad=0;noise_sigma_rad=0;" +
+                                      steps + defaults;
+    const std::string ros_stamp_1ms =
+        "name=ros_stamp_1ms;noise=none;noise_bound_rad=0;noise_sigma_rad=0;" + steps + defaults +
+        ";stamp_at=sample;stamp_error_s=0.001;stamp_delay_s=0;stamp_delay_spread_s=0;"
+        "stamp_bunch_probability=0;stamp_bunch_mean_messages=1;stamp_min_spacing_s=1e-06";
+    const std::string paper_ros_receipt =
+        "name=paper_ros_receipt;noise=uniform;noise_bound_rad=0.026;noise_sigma_rad=0;quantization_step_rad=;" +
+        defaults +
+        ";jitter_fraction_of_period=0.05;stamp_at=receipt;stamp_error_s=0;stamp_delay_s=5e-04;"
+        "stamp_delay_spread_s=5e-04;stamp_bunch_probability=0.01;stamp_bunch_mean_messages=3;"
+        "stamp_min_spacing_s=1e-06";
+    const std::pair<const char*, std::vector<std::string>> matrices[] = {
+        {"scenarios/default_matrix.yaml", {paper_uniform, jaco2_encoder}},
+        {"scenarios/ros_timing_matrix.yaml", {jaco2_encoder, ros_stamp_1ms, paper_uniform, paper_ros_receipt}},
+        {"scenarios/speed_matrix.yaml", {paper_uniform, jaco2_encoder}},
+    };
+    for (const auto& [file, texts] : matrices) {
+        const Matrix matrix = load_matrix(std::filesystem::path(ESTBENCH_SOURCE_DIR) / file);
+        std::vector<std::string> actual;
+        for (const SensorModel& sensor : matrix.sensors) actual.push_back(sensor_identity_text(sensor));
+        EXPECT_EQ(actual, texts) << file;
+    }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "sensor/sine_truth.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <numbers>
 
@@ -83,6 +84,55 @@ TEST(MeasureDeterminism, GoldenLogIsPortable) {
     const KinematicSeries truth = cubic_truth(10000.0, 5.0);
     const PositionLog log = measure(truth, everything(), 1000.0, 123);
     EXPECT_EQ(fnv1a(testing::log_bytes(log)), 587735031561018555ull);
+}
+
+// The sensors of the committed matrices and sensor files (none has `repeats`), and one of every
+// other effect, as their YAML reads: the hash of the log's bytes (stamps, positions, missed
+// counts and, when stamped, the true instants) at three rates. Recorded at commit f972cb2, before
+// the `repeats` key existed: a sensor without the key measures the same bytes as then, so the
+// published results and their run ids stay as they are.
+struct LegacySensor {
+    const char* yaml;
+    std::uint64_t hash_50_hz, hash_1000_hz, hash_10000_hz;
+};
+
+std::uint64_t log_hash(const PositionLog& log) {
+    std::string bytes = testing::log_bytes(log);
+    bytes.append(reinterpret_cast<const char*>(log.sample_time_s.data()),
+                 log.sample_time_s.size() * sizeof(double));
+    return fnv1a(bytes);
+}
+
+TEST(MeasureDeterminism, SensorsWithoutRepeatsMeasureTheBytesTheyMeasuredBefore) {
+    const LegacySensor sensors[] = {
+        // default_matrix.yaml: paper_uniform, jaco2_encoder
+        {"noise: {kind: uniform, bound_rad: 0.026}",
+         15021104695789336615ull, 7973292853095054112ull, 9722661994026380279ull},
+        {"quantization: {counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]}",
+         17278980813180280133ull, 4166344426361923220ull, 738099508323503639ull},
+        // ros_timing_matrix.yaml: ros_stamp_1ms (at 50 and 1000 Hz; 10 kHz is for the hash only)
+        {"quantization: {counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]}\n"
+         "stamp: {at: sample, error_s: 0.001}",
+         16698601936698654175ull, 14910666541771537207ull, 965181548604419739ull},
+        // paper_ros_receipt
+        {"noise: {kind: uniform, bound_rad: 0.026}\njitter_fraction_of_period: 0.05\n"
+         "stamp: {at: receipt, delay_s: 0.0005, delay_spread_s: 0.0005,\n"
+         "        bunching: {probability: 0.01, mean_messages: 3}}",
+         14457405747277453961ull, 4442947396751248897ull, 15144297544707874269ull},
+        // drops in bursts, Gaussian noise, truncation, interpolation
+        {"noise: {kind: gaussian, sigma_rad: 0.001}\nquantization: {step_rad: 1.0e-4, rounding: truncate}\n"
+         "drops: {probability: 0.2, burst_mean_samples: 1.5}\ninterpolate_truth: true",
+         6955650930799391260ull, 10514814381366745647ull, 9667410519155135265ull},
+        {"drops: {probability: 0.01}\ntimestamp_jitter_s: 2.0e-5",
+         16210922434207114086ull, 14695452080683234326ull, 13759179882477057046ull},
+    };
+    const KinematicSeries truth = cubic_truth(10000.0, 5.0);
+    for (const LegacySensor& legacy : sensors) {
+        const SensorModel sensor = parse_sensor_model(YAML::Load(legacy.yaml), "legacy.yaml");
+        EXPECT_EQ(log_hash(measure(truth, sensor, 50.0, 7)), legacy.hash_50_hz) << legacy.yaml;
+        EXPECT_EQ(log_hash(measure(truth, sensor, 1000.0, 7)), legacy.hash_1000_hz) << legacy.yaml;
+        EXPECT_EQ(log_hash(measure(truth, sensor, 10000.0, 7)), legacy.hash_10000_hz) << legacy.yaml;
+    }
 }
 
 }  // namespace
