@@ -4,6 +4,7 @@ add_library(estbench_sensor STATIC
   sensor_yaml.cpp
   measure.cpp
   stamp_model.cpp
+  burst_process.cpp
   sample_instants.cpp
   portable_random.cpp)
 target_include_directories(estbench_sensor PUBLIC ${ESTBENCH_CORE_DIR})

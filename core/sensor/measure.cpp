@@ -15,6 +15,7 @@
 // 16 + j one noise value per nominal instant for joint j, streams 3-5 the stamp model's draws
 // (one set per nominal instant). Noise and jitter are drawn for dropped
 // instants too, so turning one effect on or off leaves the others' numbers unchanged.
+#include "sensor/burst_process.hpp"
 #include "sensor/portable_random.hpp"
 #include "sensor/sensor_model.hpp"
 #include "series/truth_interpolation.hpp"
@@ -36,35 +37,6 @@ std::string number_text(double value) {
     std::snprintf(text, sizeof text, "%.12g", value);
     return text;
 }
-
-// Decides, instant by instant, whether a sample is lost: at an instant outside a burst a burst
-// starts with probability p; its length is geometric on 1, 2, ... with mean m (each further
-// instant continues it with probability 1 - 1/m).
-class DropProcess {
-public:
-    DropProcess(const SensorModel& sensor, std::uint64_t seed)
-        : probability_(sensor.drop_probability),
-          continue_probability_(1.0 - 1.0 / sensor.drop_burst_mean_samples),
-          random_(seed, drop_stream) {}
-
-    bool next_is_dropped() {
-        if (remaining_in_burst_ > 0) {
-            --remaining_in_burst_;
-            return true;
-        }
-        if (probability_ <= 0.0 || !(random_.uniform01() < probability_)) return false;
-        std::uint64_t length = 1;
-        while (continue_probability_ > 0.0 && random_.uniform01() < continue_probability_) ++length;
-        remaining_in_burst_ = length - 1;
-        return true;
-    }
-
-private:
-    double probability_;
-    double continue_probability_;
-    PortableRandom random_;
-    std::uint64_t remaining_in_burst_ = 0;
-};
 
 class NoiseSource {
 public:
@@ -150,7 +122,9 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
     if (interpolate) interpolator = std::make_unique<TruthInterpolator>(truth);
 
     PortableRandom jitter_random(seed, jitter_stream);
-    DropProcess drops(sensor, seed);
+    // Lost samples: at an instant outside a burst a burst starts with probability p, geometric
+    // length with mean m (burst_process.hpp), one step per nominal instant.
+    BurstProcess drops(sensor.drop_probability, sensor.drop_burst_mean_samples, seed, drop_stream);
     std::vector<NoiseSource> noise;
     for (std::size_t j = 0; j < joints; ++j) noise.emplace_back(sensor, seed, j);
     std::vector<double> steps(joints);
@@ -206,7 +180,7 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
         }
 
         const StampDraws draws = stamped ? stamp_drawer.next() : StampDraws{};
-        if (drops.next_is_dropped()) {
+        if (drops.next()) {
             ++missed;
             continue;
         }

@@ -18,23 +18,13 @@ StampDrawer::StampDrawer(const StampModel& model, std::uint64_t seed)
     : model_(model),
       error_(seed, stamp_error_stream),
       spread_(seed, stamp_spread_stream),
-      bunch_(seed, stamp_bunch_stream) {}
+      bunch_(model.bunch_probability, model.bunch_mean_messages, seed, stamp_bunch_stream) {}
 
 StampDraws StampDrawer::next() {
     StampDraws draws;
     if (model_.error_bound_s > 0.0) draws.error_unit = error_.uniform_symmetric();
     if (model_.delay_spread_s > 0.0) draws.spread_unit = spread_.uniform01();
-    if (remaining_held_ > 0) {
-        --remaining_held_;
-        draws.held = true;
-    } else if (model_.bunch_probability > 0.0 && bunch_.uniform01() < model_.bunch_probability) {
-        // Geometric length on 1, 2, ... with mean m, as the drop bursts (measure.cpp).
-        const double continue_probability = 1.0 - 1.0 / model_.bunch_mean_messages;
-        std::uint64_t length = 1;
-        while (continue_probability > 0.0 && bunch_.uniform01() < continue_probability) ++length;
-        remaining_held_ = length - 1;
-        draws.held = true;
-    }
+    draws.held = bunch_.next();
     return draws;
 }
 

@@ -5,6 +5,7 @@
 // compares its estimates with the truth at the true instants (sample_instants.hpp).
 #pragma once
 
+#include "sensor/burst_process.hpp"
 #include "sensor/portable_random.hpp"
 
 #include <cstdint>
@@ -54,8 +55,8 @@ public:
 
 private:
     StampModel model_;
-    PortableRandom error_, spread_, bunch_;
-    std::uint64_t remaining_held_ = 0;
+    PortableRandom error_, spread_;
+    BurstProcess bunch_;  // held messages: bursts as the drops' (burst_process.hpp)
 };
 
 // The stamps of the kept samples, taken at `instants_s` (strictly increasing) with their draws.

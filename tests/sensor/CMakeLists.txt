@@ -10,4 +10,5 @@ estbench_add_test(sensor_tests
     test_sensor_yaml.cpp
     test_stamp_model.cpp
     test_sensor_timing.cpp
+    test_burst_process.cpp
   LIBRARIES estbench_sensor yaml-cpp)
