@@ -48,6 +48,11 @@ std::string sensor_identity_text(const SensorModel& sensor) {
         text += ";stamp_bunch_mean_messages=" + exact_number_text(stamp.bunch_mean_messages);
         text += ";stamp_min_spacing_s=" + exact_number_text(stamp.min_spacing_s);
     }
+    // Repeats only with a repeat probability: without one the log is the one without the key.
+    if (sensor.repeat_probability != 0.0) {
+        text += ";repeat_probability=" + exact_number_text(sensor.repeat_probability);
+        text += ";repeat_burst_mean_samples=" + exact_number_text(sensor.repeat_burst_mean_samples);
+    }
     // rates_hz is left out: it chooses which cells exist, not what a run measures.
     return text;
 }

@@ -1,4 +1,4 @@
-// The sensor model applied to a truth series: sample, add noise, quantize, drop.
+// The sensor model applied to a truth series: sample, add noise, quantize, drop, repeat.
 //
 // Order, per nominal instant t_k = k / rate_hz:
 //   1. sample the truth at the actual instant (t_k + jitter): the reported value itself when the
@@ -8,13 +8,16 @@
 //      lies on the grid, and the noise before it acts as the dither a real sensor has;
 //      (to the nearest count, or truncated down as an incremental encoder counts);
 //   4. drop: a lost sample is absent from the log; the next kept sample counts it;
-//   5. stamp (stamp_model.hpp): the estimator is given the stamps, and the log keeps the true
+//   5. repeat (a stale reading): a kept sample after the first may carry the previous kept
+//      sample's positions instead of its own, bit for bit; its instant and stamp are its own;
+//   6. stamp (stamp_model.hpp): the estimator is given the stamps, and the log keeps the true
 //      instants for the scoring.
 // Random numbers come from independent streams (sensor/portable_random.hpp), one per purpose:
 // stream 1 draws one jitter value per nominal instant, stream 2 the drop decisions, stream
 // 16 + j one noise value per nominal instant for joint j, streams 3-5 the stamp model's draws
-// (one set per nominal instant). Noise and jitter are drawn for dropped
-// instants too, so turning one effect on or off leaves the others' numbers unchanged.
+// (one set per nominal instant), stream 6 the repeat decisions (one step per kept sample after
+// the first, and only with a repeat probability). Noise and jitter are drawn for dropped and
+// repeated instants too, so turning one effect on or off leaves the others' numbers unchanged.
 #include "sensor/burst_process.hpp"
 #include "sensor/portable_random.hpp"
 #include "sensor/sensor_model.hpp"
@@ -30,6 +33,7 @@ namespace {
 
 constexpr std::uint64_t jitter_stream = 1;
 constexpr std::uint64_t drop_stream = 2;
+constexpr std::uint64_t repeat_stream = 6;
 constexpr std::uint64_t first_noise_stream = 16;
 
 std::string number_text(double value) {
@@ -125,6 +129,10 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
     // Lost samples: at an instant outside a burst a burst starts with probability p, geometric
     // length with mean m (burst_process.hpp), one step per nominal instant.
     BurstProcess drops(sensor.drop_probability, sensor.drop_burst_mean_samples, seed, drop_stream);
+    // Stale readings: the same process over the kept samples after the first, from its own
+    // stream; without a repeat probability it is never stepped and draws nothing.
+    const bool repeating = sensor.repeat_probability > 0.0;
+    BurstProcess repeats(sensor.repeat_probability, sensor.repeat_burst_mean_samples, seed, repeat_stream);
     std::vector<NoiseSource> noise;
     for (std::size_t j = 0; j < joints; ++j) noise.emplace_back(sensor, seed, j);
     std::vector<double> steps(joints);
@@ -183,6 +191,12 @@ PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, dou
         if (drops.next()) {
             ++missed;
             continue;
+        }
+        // A stale reading repeats what the logger last delivered (after noise and quantization),
+        // bit for bit; the instant, and so the truth it is scored against, stays its own.
+        if (repeating && !log.time_s.empty() && repeats.next()) {
+            const double* previous = log.position_rad.row_data(log.sample_count() - 1);
+            q.assign(previous, previous + joints);
         }
         // Jitter below half the period keeps instants increasing; rounding could only tie them.
         if (!log.time_s.empty() && !(instant_s > log.time_s.back()))

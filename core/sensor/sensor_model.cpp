@@ -84,6 +84,12 @@ void validate_sensor_model(const SensorModel& sensor, std::size_t joint_count, d
     if (!(std::isfinite(sensor.drop_burst_mean_samples) && sensor.drop_burst_mean_samples >= 1.0))
         fail("drop burst mean " + number_text(sensor.drop_burst_mean_samples) +
              " samples: expected a finite number >= 1");
+    if (!(sensor.repeat_probability >= 0.0 && sensor.repeat_probability < 1.0))
+        fail_at(sensor.places.repeats, "repeat probability " + number_text(sensor.repeat_probability) +
+                                           ": expected a number in [0, 1)");
+    if (!(std::isfinite(sensor.repeat_burst_mean_samples) && sensor.repeat_burst_mean_samples >= 1.0))
+        fail_at(sensor.places.repeats, "repeat burst mean " + number_text(sensor.repeat_burst_mean_samples) +
+                                           " samples: expected a finite number >= 1");
     if (!(std::isfinite(sensor.timestamp_jitter_s) && sensor.timestamp_jitter_s >= 0.0))
         fail_at(sensor.places.jitter, "timestamp jitter " + number_text(sensor.timestamp_jitter_s) +
                                           " s: expected a finite number >= 0");

@@ -31,6 +31,7 @@ struct SensorPlaces {
     std::string quantization;
     std::string jitter;
     std::string rates;
+    std::string repeats;
 };
 
 struct SensorModel {
@@ -44,6 +45,13 @@ struct SensorModel {
     QuantizationRounding quantization_rounding = QuantizationRounding::nearest;
     double drop_probability = 0.0;     // chance that a burst of dropped samples starts at a sample
     double drop_burst_mean_samples = 1.0;  // mean burst length (geometric), >= 1
+    // Stale readings (a logger sampling faster than the robot updates its state): a delivered
+    // sample repeats the previous delivered sample's positions bit for bit, at its own instant
+    // and stamp. At a delivered sample outside a run (never the first), a run of repeats starts
+    // with this probability; its length is geometric with mean repeat_burst_mean_samples >= 1.
+    // 0: no repeats, no draws (the log is the one without the key).
+    double repeat_probability = 0.0;
+    double repeat_burst_mean_samples = 1.0;
     double timestamp_jitter_s = 0.0;   // the sample instant is nominal + uniform(-j, j)
     // The same jitter as a fraction of the sample period: j = fraction / rate_hz (a bus whose
     // timing error scales with its cycle). At most one of the two is non-zero.
@@ -83,16 +91,16 @@ SensorModel parse_sensor_model(const YAML::Node& node, const std::string& where)
 SensorModel parse_sensor_model(const StrictNode& node);
 
 // Samples `truth` at rate_hz (t = k / rate_hz, k = 0, 1, ...; plus jitter), adds noise,
-// quantizes, drops samples (in that order; docs/sensors.md says why and gives the random-number
-// streams). rate_hz must divide the truth's report rate when there is no jitter
-// (then samples fall exactly on report times); with jitter, the truth is interpolated with
-// quintic Hermite interpolation on q, qd, qdd. Throws SensorModelError.
+// quantizes, drops samples, repeats stale readings (in that order; docs/sensors.md says why and
+// gives the random-number streams). rate_hz must divide the truth's report rate when there is
+// no jitter (then samples fall exactly on report times); with jitter, the truth is interpolated
+// with quintic Hermite interpolation on q, qd, qdd. Throws SensorModelError.
 PositionLog measure(const KinematicSeries& truth, const SensorModel& sensor, double rate_hz,
                     std::uint64_t seed);
 
 // Checks the model's values (non-negative noise, steps > 0 and one or joint_count of them,
-// 0 <= drop probability < 1, burst mean >= 1, 0 <= jitter < half the sample period, the
-// stamp model's values). joint_count 0 skips the step-count check, rate_hz <= 0 the jitter
+// 0 <= drop and repeat probabilities < 1, burst means >= 1, 0 <= jitter < half the sample
+// period, the stamp model's values). joint_count 0 skips the step-count check, rate_hz <= 0 the jitter
 // check. Throws SensorModelError naming the setting's place (file:line: key) when known.
 void validate_sensor_model(const SensorModel& sensor, std::size_t joint_count, double rate_hz);
 

@@ -96,13 +96,25 @@ void read_quantization(const StrictNode& quantization, SensorModel& sensor) {
                                            : QuantizationRounding::nearest;
 }
 
+// {probability: p, burst_mean_samples: m}: bursts of `what` (burst_process.hpp).
+void read_bursts(const StrictNode& bursts, const std::string& what, double& probability_out,
+                 double& burst_mean_out) {
+    bursts.require_mapping({"probability", "burst_mean_samples"});
+    const StrictNode p = bursts.child("probability");
+    if (!p.present())
+        bursts.fail("missing key 'probability' (chance that a burst of " + what + " starts, [0, 1))");
+    probability_out = probability(p);
+    if (const StrictNode burst = bursts.child("burst_mean_samples"); burst.present())
+        burst_mean_out = mean_at_least_one(burst, "samples");
+}
+
 void read_drops(const StrictNode& drops, SensorModel& sensor) {
-    drops.require_mapping({"probability", "burst_mean_samples"});
-    const StrictNode p = drops.child("probability");
-    if (!p.present()) drops.fail("missing key 'probability' (chance that a burst of drops starts, [0, 1))");
-    sensor.drop_probability = probability(p);
-    if (const StrictNode burst = drops.child("burst_mean_samples"); burst.present())
-        sensor.drop_burst_mean_samples = mean_at_least_one(burst, "samples");
+    read_bursts(drops, "drops", sensor.drop_probability, sensor.drop_burst_mean_samples);
+}
+
+void read_repeats(const StrictNode& repeats, SensorModel& sensor) {
+    sensor.places.repeats = repeats.where();
+    read_bursts(repeats, "repeated readings", sensor.repeat_probability, sensor.repeat_burst_mean_samples);
 }
 
 void read_stamp(const StrictNode& stamp, SensorModel& sensor) {
@@ -154,7 +166,7 @@ int line_of(const YAML::Node& node) {
 }  // namespace
 
 SensorModel parse_sensor_model(const StrictNode& top) {
-    top.require_mapping({"name", "noise", "quantization", "drops", "timestamp_jitter_s",
+    top.require_mapping({"name", "noise", "quantization", "drops", "repeats", "timestamp_jitter_s",
                          "jitter_fraction_of_period", "interpolate_truth", "stamp", "rates_hz"});
     SensorModel sensor;
     sensor.places.sensor = top.where();
@@ -166,6 +178,7 @@ SensorModel parse_sensor_model(const StrictNode& top) {
     if (const StrictNode noise = top.child("noise"); noise.present()) read_noise(noise, sensor);
     if (const StrictNode q = top.child("quantization"); q.present()) read_quantization(q, sensor);
     if (const StrictNode drops = top.child("drops"); drops.present()) read_drops(drops, sensor);
+    if (const StrictNode repeats = top.child("repeats"); repeats.present()) read_repeats(repeats, sensor);
     top.count_present({"timestamp_jitter_s", "jitter_fraction_of_period"});
     if (const StrictNode jitter = top.child("timestamp_jitter_s"); jitter.present()) {
         sensor.timestamp_jitter_s = non_negative(jitter, "s");

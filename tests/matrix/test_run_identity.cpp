@@ -92,6 +92,29 @@ TEST(RunIdentity, SensorTextHoldsEveryField) {
               "timestamp_jitter_s=1e-04;interpolate_truth=true");
 }
 
+// Repeats enter the text, and so the run ids, only with a repeat probability: a sensor without
+// one measures the log without the key, whatever its burst mean.
+TEST(RunIdentity, SensorTextGainsRepeatsOnlyWithAProbability) {
+    SensorModel s;
+    s.name = "enc";
+    s.quantization_step_rad = {1e-6};
+    const std::string without = sensor_identity_text(s);
+    EXPECT_EQ(without,
+              "name=enc;noise=none;noise_bound_rad=0;noise_sigma_rad=0;quantization_step_rad=1e-06;"
+              "drop_probability=0;drop_burst_mean_samples=1;timestamp_jitter_s=0;interpolate_truth=false");
+    s.repeat_burst_mean_samples = 3;
+    EXPECT_EQ(sensor_identity_text(s), without);
+    s.repeat_probability = 0.06;
+    EXPECT_EQ(sensor_identity_text(s), without + ";repeat_probability=0.06;repeat_burst_mean_samples=3");
+    s.repeat_burst_mean_samples = 1;
+    EXPECT_EQ(sensor_identity_text(s), without + ";repeat_probability=0.06;repeat_burst_mean_samples=1");
+    // After the stamp settings, which come before it.
+    s.stamp.error_bound_s = 1e-3;
+    const std::string stamped = sensor_identity_text(s);
+    EXPECT_EQ(stamped.substr(stamped.size() - 52), ";repeat_probability=0.06;repeat_burst_mean_samples=1");
+    EXPECT_NE(stamped.find(";stamp_error_s=0.001;"), std::string::npos);
+}
+
 // The committed matrices' sensors (none has `repeats`) keep the identity texts they had at
 // commit f972cb2, before the key existed (recorded there by this loop), so their runs keep
 // their ids and the published results stay theirs.

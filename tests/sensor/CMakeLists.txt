@@ -11,4 +11,5 @@ estbench_add_test(sensor_tests
     test_stamp_model.cpp
     test_sensor_timing.cpp
     test_burst_process.cpp
+    test_measure_repeats.cpp
   LIBRARIES estbench_sensor yaml-cpp)

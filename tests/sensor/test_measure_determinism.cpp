@@ -86,6 +86,16 @@ TEST(MeasureDeterminism, GoldenLogIsPortable) {
     EXPECT_EQ(fnv1a(testing::log_bytes(log)), 587735031561018555ull);
 }
 
+// Repeats on top of every effect: recorded when the key was added (same platform as above).
+TEST(MeasureDeterminism, GoldenLogWithRepeatsIsPortable) {
+    const KinematicSeries truth = cubic_truth(10000.0, 5.0);
+    SensorModel sensor = everything();
+    sensor.repeat_probability = 0.06;
+    sensor.repeat_burst_mean_samples = 2.0;
+    const PositionLog log = measure(truth, sensor, 1000.0, 123);
+    EXPECT_EQ(fnv1a(testing::log_bytes(log)), 15655664149600153614ull);
+}
+
 // The sensors of the committed matrices and sensor files (none has `repeats`), and one of every
 // other effect, as their YAML reads: the hash of the log's bytes (stamps, positions, missed
 // counts and, when stamped, the true instants) at three rates. Recorded at commit f972cb2, before

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace estbench {
 namespace {
@@ -86,6 +88,57 @@ TEST(SensorYaml, DefaultsAndShortForms) {
     EXPECT_EQ(quantization_step_rad(empty, 0), 0.0);
     EXPECT_EQ(parse("{quantization: {counts_per_turn: 4096}}").quantization_step_rad,
               std::vector<double>{2.0 * std::numbers::pi / 4096.0});
+}
+
+TEST(SensorYaml, ReadsRepeats) {
+    const SensorModel s = parse("name: stale\nrepeats: {probability: 0.061, burst_mean_samples: 2.5}\n");
+    EXPECT_EQ(s.repeat_probability, 0.061);
+    EXPECT_EQ(s.repeat_burst_mean_samples, 2.5);
+    EXPECT_EQ(s.places.repeats, "matrix.yaml:2: sensors.s.repeats");
+    const SensorModel one = parse("repeats: {probability: 0.06}");
+    EXPECT_EQ(one.repeat_probability, 0.06);
+    EXPECT_EQ(one.repeat_burst_mean_samples, 1.0);
+    const SensorModel none = parse("{}");
+    EXPECT_EQ(none.repeat_probability, 0.0);
+    EXPECT_EQ(none.repeat_burst_mean_samples, 1.0);
+    EXPECT_TRUE(none.places.repeats.empty());
+}
+
+TEST(SensorYaml, BadRepeatsNameTheLineAndTheKey) {
+    expect_error("name: a\nrepeats:\n  probability: 1.0\n",
+                 {"matrix.yaml:3: sensors.s.repeats.probability: ", "expected a probability in [0, 1)",
+                  "'1.0'"});
+    expect_error("repeats: {probability: -0.01}",
+                 {"matrix.yaml:1: sensors.s.repeats.probability: ", "[0, 1)"});
+    expect_error("repeats: {probability: often}",
+                 {"repeats.probability", "expected a finite number", "'often'"});
+    expect_error("name: a\nrepeats:\n  probability: 0.1\n  burst_mean_samples: 0.5\n",
+                 {"matrix.yaml:4: sensors.s.repeats.burst_mean_samples: ",
+                  "expected a mean >= 1 (samples)", "'0.5'"});
+    expect_error("repeats: {probability: 0.1, burst_mean_samples: 0}",
+                 {"repeats.burst_mean_samples", ">= 1"});
+    expect_error("repeats: {probability: 0.1, burst_mean: 2}",
+                 {"matrix.yaml:1: sensors.s.repeats.burst_mean: unknown key",
+                  "expected one of: probability, burst_mean_samples"});
+    expect_error("repeats: {burst_mean_samples: 2}", {"sensors.s.repeats: ", "missing key 'probability'"});
+    expect_error("repeats: 0.06", {"sensors.s.repeats: ", "expected a mapping"});
+    expect_error("repeats: {probability: 0.1}\nrepeats: {probability: 0.2}\n",
+                 {"matrix.yaml:2: sensors.s.repeats: given twice"});
+    // A model built in code is checked when it is measured, naming the key's place when known.
+    SensorModel sensor = parse("name: a\nrepeats: {probability: 0.1}\n");
+    EXPECT_NO_THROW(validate_sensor_model(sensor, 6, 1000.0));
+    for (const auto& [p, m] : {std::pair{1.0, 1.0}, std::pair{-0.5, 1.0}, std::pair{0.1, 0.9},
+                                std::pair{0.1, std::nan("")}}) {
+        sensor.repeat_probability = p;
+        sensor.repeat_burst_mean_samples = m;
+        try {
+            validate_sensor_model(sensor, 6, 1000.0);
+            FAIL() << p << " " << m;
+        } catch (const SensorModelError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("matrix.yaml:2: sensors.s.repeats: repeat ", 0), 0u)
+                << e.what();
+        }
+    }
 }
 
 TEST(SensorYaml, UnknownKeysNameTheLineAndTheKey) {
