@@ -56,6 +56,14 @@ sensors:
       counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]
     stamp: {at: sample, error_s: 0.001}
     rates_hz: [100]
+  # A logger sampling faster than the robot refreshes its state: the Jaco2's encoders at 1 kHz,
+  # 6 % of the rows repeating the previous row exactly (as a public Franka Panda log does;
+  # scenarios/sensors/stale_logger_1khz.yaml, docs/sensors.md "Repeated readings").
+  stale_logger_1khz:
+    quantization:
+      counts_per_turn: [3686400, 3686400, 3686400, 2534400, 2534400, 2534400]
+    repeats: {probability: 0.06, burst_mean_samples: 1}
+    rates_hz: [1000]
 
 seeds: {count: 10, first: 1}    # seeds of the sensor's noise; 10 give the intervals meaning
 

@@ -56,7 +56,7 @@ void register_tune_command(CLI::App& app, CommandAction& action) {
                          s.jobs, s.jobs_failed, s.measurements, s.failed_measurements, s.held_out_runs,
                          s.restarts, s.truth_wall_time_s, s.wall_time_s, s.output_dir.string());
             if (s.choices_at_bound > 0)
-                spdlog::warn("{} tuned choices sit at an end of their search range after widening (the "
+                spdlog::warn("{} tuned choices sit at an end of their search range (the "
                              "at_bound column of tuned_leaderboard.csv says which and why)",
                              s.choices_at_bound);
             return 0;
