@@ -52,10 +52,10 @@ using kalman::Vector;
 constexpr const char* kId = "kalman_adaptive";
 
 // The variance of the staircase: the part of the quantization error e = Q(x + n) - x that is a
-// function of the position x, s(x) = E[e | x], over a uniform position within the step. The
+// function of the position x, g(x) = E[e | x], over a uniform position within the step. The
 // rounding error of a step s is the sawtooth sum_k (-1)^k s / (pi k) sin(2 pi k x / s); noise n
 // independent of x multiplies its k-th harmonic by the noise's characteristic function
-// phi(2 pi k / s), so Var s(x) = sum_k s^2 / (2 pi^2 k^2) phi_k^2 (s^2/12 without noise). The
+// phi(2 pi k / s), so Var g(x) = sum_k s^2 / (2 pi^2 k^2) phi_k^2 (s^2/12 without noise). The
 // noise is read as measurement_variance reads it: Gaussian (sigma), uniform on [-d, d] (from the
 // bound, or d = sqrt(3) std when only the std is known), none; a host that does not say the kind
 // gives uniform noise on its bound (none without one).
