@@ -153,7 +153,8 @@ public:
             // its three poles (a third-order Butterworth pattern) in the continuous-time limit.
             const double response_s = std::pow(r * period / noise.q_c, 1.0 / 6.0);
             models_.push_back({kalman::CovarianceTrack<3>(kId, noise, r, p0, true, period),
-                               std::vector<double>(3 * joints_, 0.0), noise.q_c, response_s});
+                               std::vector<double>(3 * joints_, 0.0), noise.q_c, response_s,
+                               {}, {}});
         }
         log_weight_.assign(models_.size() * joints_, 0.0);
         weight_.assign(models_.size() * joints_, 1.0 / static_cast<double>(models_.size()));
