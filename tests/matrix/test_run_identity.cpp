@@ -148,6 +148,9 @@ TEST(RunIdentity, CommittedSensorsKeepTheirTexts) {
         const Matrix matrix = load_matrix(std::filesystem::path(ESTBENCH_SOURCE_DIR) / file);
         std::vector<std::string> actual;
         for (const SensorModel& sensor : matrix.sensors) actual.push_back(sensor_identity_text(sensor));
+        // The sensors recorded at f972cb2 keep their texts; sensors added since follow them.
+        ASSERT_GE(actual.size(), texts.size()) << file;
+        actual.resize(texts.size());
         EXPECT_EQ(actual, texts) << file;
     }
 }
