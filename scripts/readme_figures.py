@@ -46,6 +46,16 @@ def params_text(row):
     return ", ".join(shown) or "—"
 
 
+def sensor_order(rows):
+    """The two sensors published at every rate first, then the others in order of appearance."""
+    sensors = []
+    for r in rows:
+        if r["sensor"] not in sensors:
+            sensors.append(r["sensor"])
+    first = [s for s in ("paper_uniform", "jaco2_encoder") if s in sensors]
+    return first + [s for s in sensors if s not in first]
+
+
 def tuned_rows(folder):
     return read(folder / "tuned_leaderboard.csv")
 
@@ -77,6 +87,8 @@ def winners(rows, scenarios, rates, sensors):
     for sensor in sensors:
         for rate in rates:
             cells = [winner_text(cell_rows(rows, s, rate, sensor, "tuned_all", "1")) for s in scenarios]
+            if all(c == "—" for c in cells):
+                continue  # the sensor does not apply at this rate
             smoother = cell_rows(rows, "pick_and_place", rate, sensor, "tuned_all", "0")
             smoother_text = (f"{smoother[0]['estimator']} {g(num(smoother[0]['vel_rmse_mean']))} ± "
                              f"{g(num(smoother[0]['vel_rmse_ci95']), 2)}") if smoother else "—"
@@ -265,7 +277,8 @@ def pick_regret(rows):
 def picks(rows):
     print("### The pick per rate and sensor (causal, geometric mean over the motions)\n")
     scenarios = sorted({r["scenario"] for r in rows})
-    cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (c[1], float(c[0])))
+    order = sensor_order(rows)
+    cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (order.index(c[1]), float(c[0])))
     print("| sensor | rate (Hz) | velocity pick (geomean rad/s) | runner-up | acceleration pick (geomean rad/s²) |")
     print("|---|---:|---|---|---|")
     for rate, sensor in cells:
@@ -376,7 +389,7 @@ def main():
                        key=lambda s: ["pick_and_place", "periodic_toy", "chirp"].index(s)
                        if s in ("pick_and_place", "periodic_toy", "chirp") else 9)
     rates = sorted({r["rate_hz"] for r in rows}, key=float)
-    sensors = sorted({r["sensor"] for r in rows}, reverse=True)
+    sensors = sensor_order(rows)
     winners(rows, scenarios, rates, sensors)
     smoother_ratios(rows, scenarios, rates, sensors)
     headline(rows, "pick_and_place", "50", "paper_uniform")
