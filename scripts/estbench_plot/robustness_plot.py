@@ -122,7 +122,10 @@ def make_robustness_figure(directory, figures_dir):
         axis.axhline(1.0, color="grey", linewidth=0.8, linestyle="--")
         axis.set_yscale("log")
         axis.yaxis.set_major_formatter(plain)
-        axis.yaxis.set_minor_formatter(FuncFormatter(lambda value, _: ""))
+        # Minor ticks labelled at 2 and 5 times a power of ten: a panel may span less than a decade.
+        axis.yaxis.set_minor_formatter(FuncFormatter(
+            lambda value, _: f"{value:g}" if round(value / 10 ** math.floor(math.log10(value)), 6) in (2.0, 5.0)
+            else ""))
         axis.set_ylabel(label, fontsize="small")
     bottom = axes[len(panels) - 1, 0]
     bottom.set_xticks(range(len(estimators)))
