@@ -218,9 +218,10 @@ def pick(rows, rate, sensor, metric, scenarios):
 
 
 def regret_cases(rows, metric):
-    """(kind, regret, rho) per left-out case: the pick made without the left-out motion, sensor
-    or rate, scored there with parameters from elsewhere, against the best causal estimator
-    there (tuned on the scored motion itself for LOSO; the cell's own tuned_all otherwise)."""
+    """(kind, regret, rho, picking cell) per left-out case: the pick made without the left-out
+    motion, sensor or rate, scored there with parameters from elsewhere, against the best causal
+    estimator there (tuned on the scored motion itself for LOSO; the cell's own tuned_all
+    otherwise). The picking cell is the (rate, sensor) whose tables made the pick."""
     cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (float(c[0]), c[1]))
     scenarios = sorted({r["scenario"] for r in rows})
     cases = []
@@ -233,7 +234,8 @@ def regret_cases(rows, metric):
             if chosen in scored and best:
                 common = [e for e in means if e in scored]
                 cases.append(("scenario", scored[chosen] / min(best.values()),
-                              spearman([means[e] for e in common], [scored[e] for e in common])))
+                              spearman([means[e] for e in common], [scored[e] for e in common]),
+                              (rate, sensor)))
         for protocol, kind in (("lo_sensor", "sensor"), ("lo_rate", "rate")):
             sources = sorted({r["objective"] for r in rows if r["protocol"] == protocol
                               and r["rate_hz"] == rate and r["sensor"] == sensor})
@@ -248,7 +250,8 @@ def regret_cases(rows, metric):
                     if chosen in scored and best:
                         common = [e for e in means if e in scored]
                         cases.append((kind, scored[chosen] / min(best.values()),
-                                      spearman([means[e] for e in common], [scored[e] for e in common])))
+                                      spearman([means[e] for e in common], [scored[e] for e in common]),
+                                      (src_rate, src_sensor)))
     return cases
 
 
@@ -274,23 +277,33 @@ def pick_regret(rows):
     print()
 
 
+def regret_text(cases, kind, cell):
+    values = [c[1] for c in cases if c[0] == kind and c[3] == cell and math.isfinite(c[1])]
+    return f"{statistics.median(values):.3g} / {max(values):.3g}" if values else "—"
+
+
 def picks(rows):
-    print("### The pick per rate and sensor (causal, geometric mean over the motions)\n")
+    """Per (rate, sensor): the pick by velocity and by acceleration, each with its regret
+    (median / worst) where it was not picked: a left-out motion, another sensor at the same
+    rate, a neighbouring rate (regret_cases)."""
     scenarios = sorted({r["scenario"] for r in rows})
     order = sensor_order(rows)
     cells = sorted({(r["rate_hz"], r["sensor"]) for r in rows}, key=lambda c: (order.index(c[1]), float(c[0])))
-    print("| sensor | rate (Hz) | velocity pick (geomean rad/s) | runner-up | acceleration pick (geomean rad/s²) |")
-    print("|---|---:|---|---|---|")
-    for rate, sensor in cells:
-        chosen, means = pick(rows, rate, sensor, "vel_rmse", scenarios)
-        if not chosen:
-            continue
-        ranked = sorted(means, key=means.get)
-        acc, acc_means = pick(rows, rate, sensor, "acc_rmse", scenarios)
-        second = f"{ranked[1]} {g(means[ranked[1]])}" if len(ranked) > 1 else "—"
-        print(f"| {sensor} | {rate} | {chosen} {g(means[chosen])} | {second} | "
-              f"{acc} {g(acc_means[acc]) if acc else '—'} |")
-    print()
+    for metric, label, unit in (("vel_rmse", "velocity", "rad/s"), ("acc_rmse", "acceleration", "rad/s²")):
+        cases = regret_cases(rows, metric)
+        print(f"### The pick per rate and sensor by {label} (causal, geometric mean over the motions)\n")
+        print(f"| sensor | rate (Hz) | pick (geomean {unit}) | runner-up | regret, other motions "
+              "(median / worst) | on other sensors | at the next rates |")
+        print("|---|---:|---|---|---:|---:|---:|")
+        for rate, sensor in cells:
+            chosen, means = pick(rows, rate, sensor, metric, scenarios)
+            if not chosen:
+                continue
+            ranked = sorted(means, key=means.get)
+            second = f"{ranked[1]} {g(means[ranked[1]])}" if len(ranked) > 1 else "—"
+            regrets = " | ".join(regret_text(cases, kind, (rate, sensor)) for kind in ("scenario", "sensor", "rate"))
+            print(f"| {sensor} | {rate} | {chosen} {g(means[chosen])} | {second} | {regrets} |")
+        print()
 
 
 def at_bound(rows):
