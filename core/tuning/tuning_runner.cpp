@@ -202,8 +202,11 @@ private:
         JobState& state = states_[r.job];
         if (state.outcome.finished && outcome.succeeded()) {
             state.outcome.wall_time_s = seconds_since(state.start);
-            spdlog::info("tuned {} ({} measurements, {:.1f} s)", job_label(state), state.measurements.size(),
-                         state.outcome.wall_time_s);
+            if (state.outcome.job.transferred.empty())
+                spdlog::info("tuned {} ({} measurements, {:.1f} s)", job_label(state), state.measurements.size(),
+                             state.outcome.wall_time_s);
+            else
+                spdlog::info("scored {} ({:.1f} s)", job_label(state), state.outcome.wall_time_s);
             return;
         }
         state.outcome.finished = false;
