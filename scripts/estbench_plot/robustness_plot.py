@@ -155,9 +155,11 @@ def robustness_table_lines(directory):
     lines = ["## Tuning: robustness to the motion", "",
              "From [robustness.csv](robustness.csv) (`estbench tune`, docs/tuning.md): the held-out "
              "velocity RMSE with parameters tuned on other motions (leave-one-scenario-out) or on "
-             "all motions, divided by the one tuned on the scored motion itself; over every "
-             "scenario × rate × sensor cell. Per cell and protocol: "
-             "[tuned_leaderboard.csv](tuned_leaderboard.csv).", "",
+             "all motions, divided by the one tuned on the scored motion itself; then with the "
+             "tuned_all parameters of another sensor at the same rate, and of the next lower or "
+             "higher rate, divided by the cell's own tuned_all (per cell the median over those "
+             "sources, and the worst source); over every scenario × rate × sensor cell. Per cell "
+             "and protocol: [tuned_leaderboard.csv](tuned_leaderboard.csv).", "",
              "| estimator | cells | LOSO / self, median | LOSO / self, worst | all / self, median |"
              " other sensor / own, median | worst | next rate / own, median | worst |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
