@@ -24,6 +24,11 @@ std::size_t column_index(const char* name) {
     return 0;
 }
 
+// The same estimator on the same scenario, rate and sensor (of any protocol).
+bool same_cell(const TunedEntry& a, const TunedEntry& b) {
+    return a.scenario == b.scenario && a.rate_hz == b.rate_hz && a.sensor == b.sensor && a.estimator == b.estimator;
+}
+
 // The held-out vel_rmse of every transfer row of `protocol` for `like`'s estimator and cell,
 // against the cell's own tuned_all value.
 TransferLoss transfer_loss(const std::vector<TunedEntry>& board, const TunedEntry& like, const char* protocol,
@@ -32,9 +37,7 @@ TransferLoss transfer_loss(const std::vector<TunedEntry>& board, const TunedEntr
     std::vector<double> losses;
     loss.worst_vel_rmse = loss.median_loss = loss.worst_loss = NAN;
     for (const TunedEntry& e : board) {
-        if (e.protocol != protocol || e.scenario != like.scenario || e.rate_hz != like.rate_hz ||
-            e.sensor != like.sensor || e.estimator != like.estimator)
-            continue;
+        if (e.protocol != protocol || !same_cell(e, like)) continue;
         ++loss.sources;
         const double v = e.metrics.empty() ? NAN : e.metrics[0].mean;
         if (std::isfinite(v)) losses.push_back(v / all_vel_rmse - 1.0);
@@ -173,9 +176,7 @@ std::vector<RobustnessRow> compute_robustness(const std::vector<TunedEntry>& boa
     std::vector<RobustnessRow> rows;
     const auto find = [&](const TunedEntry& like, const char* protocol) -> const TunedEntry* {
         for (const TunedEntry& e : board)
-            if (e.protocol == protocol && e.scenario == like.scenario && e.rate_hz == like.rate_hz &&
-                e.sensor == like.sensor && e.estimator == like.estimator)
-                return &e;
+            if (e.protocol == protocol && same_cell(e, like)) return &e;
         return nullptr;
     };
     // Matrix order: rate, sensor, estimator (first appearance), scenario.
